@@ -1,0 +1,12 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# meshpress::formats: the file-format plug-ins and their registry.
+add_library(meshpress_formats
+  registry.cc
+  ogre_binary/internal.cc
+  ogre_binary/reader.cc
+  ogre_binary/writer.cc
+  ogre_binary/versions.cc
+)
+add_library(meshpress::formats ALIAS meshpress_formats)
+target_include_directories(meshpress_formats PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(meshpress_formats PUBLIC meshpress::core PRIVATE meshpress_warnings)

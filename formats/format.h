@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The plug-in interface every file format implements: memory in, Asset out, and back.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "base/byte_io.h"
+#include "base/diagnostics.h"
+#include "base/status.h"
+#include "model/asset.h"
+
+namespace meshpress::formats {
+
+struct ReadOptions {
+  bool ignore_lengths = false;  // Ogre binary: accept v1.100 files with wrong chunk lengths
+};
+
+struct WriteOptions {
+  // Format version as the user names it ("1.8" for Ogre binary); empty = keep or latest.
+  std::string version;
+  std::optional<ByteOrder> byte_order;
+};
+
+struct Format {
+  std::string_view id;                       // "ogre-mesh", "ogre-xml", ...
+  std::vector<std::string_view> extensions;  // lower case, with the dot: ".mesh"
+  // 0 = not this format, 100 = certainly this format.
+  int (*probe)(std::span<const std::uint8_t> head);
+  Result<model::Asset> (*read)(std::span<const std::uint8_t> bytes, Diagnostics& diag,
+                               const ReadOptions& options);
+  // nullptr when the format cannot be written.
+  Result<std::vector<std::uint8_t>> (*write)(const model::Asset& asset,
+                                             const WriteOptions& options, Diagnostics& diag);
+};
+
+}  // namespace meshpress::formats

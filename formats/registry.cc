@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Built-in plug-ins. No static self-registration: this list is the registry.
+#include "formats/registry.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include "formats/ogre_binary/ogre_binary.h"
+#include "formats/ogre_binary/versions.h"
+
+namespace meshpress::formats {
+namespace {
+
+Result<model::Asset> ReadOgreBinary(std::span<const std::uint8_t> bytes, Diagnostics& diag,
+                                    const ReadOptions& options) {
+  ogre_binary::ReadOptions o;
+  o.ignore_lengths = options.ignore_lengths;
+  return ogre_binary::Read(bytes, diag, o);
+}
+
+Result<std::vector<std::uint8_t>> WriteOgreBinary(const model::Asset& asset,
+                                                  const WriteOptions& options,
+                                                  Diagnostics& diag) {
+  ogre_binary::WriteOptions o;
+  if (!options.version.empty()) {
+    const ogre_binary::VersionTraits* v = ogre_binary::FindVersionByName(options.version);
+    if (v == nullptr || !v->writable)
+      return Status(ErrorCode::kUnsupported,
+                    "unknown Ogre mesh version '" + options.version +
+                        "' (use 1.100, 1.8, 1.7, 1.4 or 1.0)");
+    o.version = std::string(v->header);
+  }
+  o.byte_order = options.byte_order;
+  return ogre_binary::Write(asset, o, diag);
+}
+
+const std::vector<Format>& Registry() {
+  static const std::vector<Format> kFormats = {
+      {"ogre-mesh", {".mesh"}, &ogre_binary::Probe, &ReadOgreBinary, &WriteOgreBinary},
+  };
+  return kFormats;
+}
+
+std::string Lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+}  // namespace
+
+std::span<const Format> AllFormats() { return Registry(); }
+
+const Format* FindFormatById(std::string_view id) {
+  for (const Format& f : Registry())
+    if (f.id == id) return &f;
+  return nullptr;
+}
+
+const Format* FindFormatByPath(const std::string& path) {
+  std::string lower = Lower(path);
+  const Format* best = nullptr;
+  std::size_t best_len = 0;
+  for (const Format& f : Registry())
+    for (std::string_view ext : f.extensions)
+      if (lower.ends_with(ext) && ext.size() > best_len) {
+        best = &f;
+        best_len = ext.size();
+      }
+  return best;
+}
+
+Result<model::Asset> ReadAsset(const std::string& path, std::span<const std::uint8_t> bytes,
+                               Diagnostics& diag, const ReadOptions& options) {
+  const Format* format = FindFormatByPath(path);
+  if (format == nullptr)
+    return InvalidInput("unknown file type (extension) of '" + path + "'");
+  if (!bytes.empty() && format->probe(bytes) == 0) {
+    std::string also;
+    for (const Format& f : Registry())
+      if (&f != format && f.probe(bytes) > 0) also = " (its content looks like " + std::string(f.id) + ")";
+    return InvalidInput("'" + path + "' has the extension of " + std::string(format->id) +
+                            " but its content is not" + also,
+                        "offset 0x0");
+  }
+  return format->read(bytes, diag, options);
+}
+
+}  // namespace meshpress::formats

@@ -1,0 +1,13 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Formatting of Status for people.
+#include "base/status.h"
+
+namespace meshpress {
+
+std::string Status::ToString() const {
+  if (ok()) return "ok";
+  if (location_.empty()) return message_;
+  return location_ + ": " + message_;
+}
+
+}  // namespace meshpress

@@ -1,0 +1,14 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+add_executable(meshpress
+  meshpress/main.cc
+  meshpress/cli.cc
+  meshpress/cmd_convert.cc
+  meshpress/cmd_info.cc
+)
+target_compile_definitions(meshpress PRIVATE MESHPRESS_VERSION="${PROJECT_VERSION}")
+target_link_libraries(meshpress PRIVATE meshpress::formats meshpress::core meshpress_warnings
+  CLI11::CLI11)
+
+if(MESHPRESS_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Shared pieces of the meshpress command line: exit codes, reading inputs, writing outputs.
+#pragma once
+
+#include <string>
+
+#include "base/diagnostics.h"
+#include "base/status.h"
+#include "formats/format.h"
+#include "model/asset.h"
+
+namespace CLI {
+class App;
+}
+
+namespace meshpress::cli {
+
+// Documented exit codes (README.md, "Exit codes").
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitUsage = 1,
+  kExitInput = 2,       // input unreadable or invalid
+  kExitProcessing = 3,  // processing failed
+  kExitOutput = 4,      // output not written
+  kExitStrict = 5,      // refused under --strict
+};
+
+// Options every command that reads a file understands.
+struct InputOptions {
+  bool ignore_lengths = false;
+};
+
+// Prints "meshpress: error: <status>" and returns the exit code for it; `reading` tells
+// whether the failure concerns an input (2) or an output (4) when the code is kIoError.
+int Fail(const Status& status, bool reading);
+// Prints every warning as "meshpress: warning: ..." (notes as "note").
+void PrintWarnings(const Diagnostics& diag);
+
+// Reads and parses `path`, choosing the format by extension confirmed by content.
+Result<model::Asset> LoadAsset(const std::string& path, Diagnostics& diag,
+                               const InputOptions& options);
+
+// Serialises `asset` in the format of `path`'s extension and writes it atomically. Under
+// `strict`, refuses (kStrict, nothing written) when reading or writing lost anything.
+Status SaveAsset(const model::Asset& asset, const std::string& path,
+                 const formats::WriteOptions& options, bool strict, Diagnostics& diag);
+
+void AddConvertCommand(CLI::App& app, int& exit_code);
+void AddInfoCommand(CLI::App& app, int& exit_code);
+
+}  // namespace meshpress::cli

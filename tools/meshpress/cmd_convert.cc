@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `meshpress convert IN OUT`: format, version and byte-order conversion without loss.
+#include <CLI/CLI.hpp>
+
+#include "cli.h"
+
+namespace meshpress::cli {
+
+void AddConvertCommand(CLI::App& app, int& exit_code) {
+  struct Args {
+    std::string in, out, version, endian;
+    bool strict = false;
+    InputOptions input;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("convert", "Convert a mesh between formats and versions");
+  cmd->add_option("IN", args->in, "Input file")->required();
+  cmd->add_option("OUT", args->out, "Output file (format from its extension)")->required();
+  cmd->add_option("--format-version", args->version,
+                  "Output format version (Ogre .mesh: 1.100, 1.8, 1.7, 1.4, 1.0); default: "
+                  "the input's")
+      ->check(CLI::IsMember({"1.100", "1.10", "1.8", "1.7", "1.41", "1.4", "1.40", "1.0",
+                             "1.30"}));
+  cmd->add_option("--endian", args->endian, "Output byte order; default: the input's")
+      ->check(CLI::IsMember({"little", "big"}));
+  cmd->add_flag("--strict", args->strict,
+                "Refuse (exit 5, nothing written) when the output cannot hold everything");
+  cmd->add_flag("--ignore-lengths", args->input.ignore_lengths,
+                "Accept v1.100 files whose stored chunk lengths are wrong (parse by content)");
+  cmd->callback([args, &exit_code] {
+    Diagnostics diag;
+    Result<model::Asset> asset = LoadAsset(args->in, diag, args->input);
+    if (!asset.ok()) {
+      PrintWarnings(diag);
+      exit_code = Fail(asset.status(), true);
+      return;
+    }
+    formats::WriteOptions wo;
+    wo.version = args->version;
+    if (!args->endian.empty())
+      wo.byte_order = args->endian == "big" ? ByteOrder::kBig : ByteOrder::kLittle;
+    Status s = SaveAsset(*asset, args->out, wo, args->strict, diag);
+    PrintWarnings(diag);
+    exit_code = s.ok() ? kExitOk : Fail(s, false);
+  });
+}
+
+}  // namespace meshpress::cli
