@@ -14,11 +14,22 @@
 
 namespace meshpress::formats::ogre_binary {
 
+// One chunk as the reader found it (for `meshpress info --chunks` and tests).
+struct ChunkSpan {
+  std::size_t offset = 0;       // of the chunk header
+  std::uint16_t id = 0;
+  std::uint32_t stored_length = 0;
+  std::uint64_t parsed_length = 0;  // what the content took
+  int depth = 0;                // 0 for M_MESH
+};
+
 struct ReadOptions {
   // Files whose version is written with exact chunk lengths (v1.100) are rejected when a
   // stored length disagrees with the content, which catches truncation and corruption.
   // true accepts such files as Ogre does (parse by content, lengths are diagnostics).
   bool ignore_lengths = false;
+  // When set, receives every chunk read, in file order.
+  std::vector<ChunkSpan>* chunk_map = nullptr;
 };
 
 // Parses a whole .mesh file. Errors (code kInvalidInput) carry the byte offset and chunk

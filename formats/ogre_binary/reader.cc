@@ -79,10 +79,28 @@ class Reader {
     in_.Seek(at);
     return ok;
   }
-  void Open(const ChunkHeader& h, std::string name) {
+  // Enters a chunk. In files with exact lengths, a chunk that claims to run past the end of
+  // the file means truncation: say so at once, before parsing what is left.
+  Status Open(const ChunkHeader& h, std::string name) {
+    if (exact() && std::uint64_t{h.start} + h.length > in_.size()) {
+      frames_.push_back({std::move(name), h.start, h.length, 0});
+      Status s = ErrorAt(h.start, "truncated: " + frames_.back().name + " stores length " +
+                                      std::to_string(h.length) + " but only " +
+                                      std::to_string(in_.size() - h.start) +
+                                      " bytes are left in the file");
+      frames_.pop_back();
+      return s;
+    }
     in_.Skip(kChunkHeaderSize);
+    if (options_.chunk_map != nullptr) {
+      chunk_index_.push_back(options_.chunk_map->size());
+      options_.chunk_map->push_back(
+          {h.start, h.id, h.length, 0, static_cast<int>(frames_.size())});
+    }
     frames_.push_back({std::move(name), h.start, h.length, 0});
+    return Status::Ok();
   }
+  bool exact() const { return version_->exact_lengths && !options_.ignore_lengths; }
   // Closes the innermost chunk and checks its stored length against what was parsed.
   Status Close();
   void AddSlack(std::uint64_t n) { frames_.back().slack += n; }
@@ -140,17 +158,22 @@ class Reader {
   Asset asset_;
   std::size_t length_mismatches_ = 0;
   std::string first_mismatch_;
+  std::vector<std::size_t> chunk_index_;  // chunk_map entries of the open frames
 };
 
 Status Reader::Close() {
   Frame f = std::move(frames_.back());
   frames_.pop_back();
   std::uint64_t parsed = in_.offset() - f.start;
-  bool exact = f.declared <= parsed && f.declared + f.slack >= parsed;
-  if (!exact) {
+  if (options_.chunk_map != nullptr) {
+    (*options_.chunk_map)[chunk_index_.back()].parsed_length = parsed;
+    chunk_index_.pop_back();
+  }
+  bool matches = f.declared <= parsed && f.declared + f.slack >= parsed;
+  if (!matches) {
     std::string what = f.name + " stores length " + std::to_string(f.declared) +
                        " but its content is " + std::to_string(parsed) + " bytes";
-    if (version_->exact_lengths && !options_.ignore_lengths) {
+    if (exact()) {
       frames_.push_back(f);  // report the chunk itself in the path
       Status s = ErrorAt(f.start, what +
                                       (f.start + std::uint64_t{f.declared} > in_.size()
@@ -221,12 +244,16 @@ Result<Asset> Reader::Run() {
   }
   RETURN_IF_ERROR(ReadMesh(h));
 
-  // Whatever follows M_MESH is kept byte for byte (Ogre would not read it).
+  // Whatever follows M_MESH is kept byte for byte (Ogre would not read it), but a piece of a
+  // chunk header is the cut end of a file.
+  if (!in_.at_end() && in_.remaining() < kChunkHeaderSize)
+    return Error("truncated: " + std::to_string(in_.remaining()) +
+                 " bytes left, fewer than a chunk header");
   if (!in_.at_end()) {
     std::size_t at = in_.offset();
     std::span<const std::uint8_t> rest;
     in_.ReadBytes(in_.remaining(), rest);
-    if (version_->exact_lengths && !options_.ignore_lengths)
+    if (exact())
       return ErrorAt(at, std::to_string(rest.size()) +
                              " bytes after the end of M_MESH: unknown chunk or corrupt file");
     asset_.trailing_bytes.assign(rest.begin(), rest.end());
@@ -242,7 +269,7 @@ Result<Asset> Reader::Run() {
 }
 
 Status Reader::ReadMesh(const ChunkHeader& h) {
-  Open(h, "M_MESH");
+  RETURN_IF_ERROR(Open(h, "M_MESH"));
   RETURN_IF_ERROR(Bool(asset_.skeletally_animated, "skeletallyAnimated"));
   std::vector<std::uint16_t> order;
   ChunkHeader c;
@@ -258,7 +285,7 @@ Status Reader::ReadMesh(const ChunkHeader& h) {
         break;
       case M_MESH_SKELETON_LINK: {
         if (asset_.skeleton) return Error("second M_MESH_SKELETON_LINK");
-        Open(c, "M_MESH_SKELETON_LINK");
+        RETURN_IF_ERROR(Open(c, "M_MESH_SKELETON_LINK"));
         std::string name;
         RETURN_IF_ERROR(String(name, "skeleton name"));
         asset_.skeleton = std::move(name);
@@ -274,7 +301,7 @@ Status Reader::ReadMesh(const ChunkHeader& h) {
         break;
       case M_MESH_BOUNDS: {
         if (asset_.bounds) return Error("second M_MESH_BOUNDS");
-        Open(c, "M_MESH_BOUNDS");
+        RETURN_IF_ERROR(Open(c, "M_MESH_BOUNDS"));
         model::Bounds& bd = asset_.bounds.emplace();
         RETURN_IF_ERROR(F32s(bd.min, 3, "bounds min"));
         RETURN_IF_ERROR(F32s(bd.max, 3, "bounds max"));
@@ -284,11 +311,11 @@ Status Reader::ReadMesh(const ChunkHeader& h) {
       }
       case M_SUBMESH_NAME_TABLE: {
         if (asset_.submesh_names) return Error("second M_SUBMESH_NAME_TABLE");
-        Open(c, "M_SUBMESH_NAME_TABLE");
+        RETURN_IF_ERROR(Open(c, "M_SUBMESH_NAME_TABLE"));
         auto& names = asset_.submesh_names.emplace();
         ChunkHeader e;
         while (PeekHeader(e) && e.id == M_SUBMESH_NAME_TABLE_ELEMENT) {
-          Open(e, "M_SUBMESH_NAME_TABLE_ELEMENT[" + std::to_string(names.size()) + "]");
+          RETURN_IF_ERROR(Open(e, "M_SUBMESH_NAME_TABLE_ELEMENT[" + std::to_string(names.size()) + "]"));
           model::SubMeshName& n = names.emplace_back();
           RETURN_IF_ERROR(U16(n.index, "submesh index"));
           RETURN_IF_ERROR(String(n.name, "submesh name"));
@@ -338,6 +365,9 @@ done:
 
 Status Reader::ReadOpaque(const ChunkHeader& h, model::OpaqueChunk& out) {
   out.id = h.id;
+  if (options_.chunk_map != nullptr)
+    options_.chunk_map->push_back(
+        {h.start, h.id, h.length, h.length, static_cast<int>(frames_.size())});
   std::span<const std::uint8_t> bytes;
   if (!in_.ReadBytes(h.length, bytes)) return Truncated("unknown chunk", h.length);
   out.bytes.assign(bytes.begin(), bytes.end());
@@ -345,7 +375,7 @@ Status Reader::ReadOpaque(const ChunkHeader& h, model::OpaqueChunk& out) {
 }
 
 Status Reader::ReadBoneAssignment(const ChunkHeader& h, model::BoneAssignment& ba) {
-  Open(h, ChunkName(h.id).data());
+  RETURN_IF_ERROR(Open(h, ChunkName(h.id).data()));
   RETURN_IF_ERROR(U32(ba.vertex, "vertex index"));
   RETURN_IF_ERROR(U16(ba.bone, "bone index"));
   RETURN_IF_ERROR(F32(ba.weight, "weight"));
@@ -353,7 +383,7 @@ Status Reader::ReadBoneAssignment(const ChunkHeader& h, model::BoneAssignment& b
 }
 
 Status Reader::ReadSubmesh(const ChunkHeader& h, std::size_t index) {
-  Open(h, "M_SUBMESH[" + std::to_string(index) + "]");
+  RETURN_IF_ERROR(Open(h, "M_SUBMESH[" + std::to_string(index) + "]"));
   model::SubMesh& sm = asset_.submeshes.emplace_back();
   RETURN_IF_ERROR(String(sm.material, "material name"));
   RETURN_IF_ERROR(Bool(sm.use_shared_vertices, "useSharedVertices"));
@@ -374,7 +404,7 @@ Status Reader::ReadSubmesh(const ChunkHeader& h, std::size_t index) {
   while (PeekHeader(c)) {
     if (c.id == M_SUBMESH_OPERATION) {
       if (sm.operation) return Error("second M_SUBMESH_OPERATION");
-      Open(c, "M_SUBMESH_OPERATION");
+      RETURN_IF_ERROR(Open(c, "M_SUBMESH_OPERATION"));
       std::uint16_t op = 0;
       RETURN_IF_ERROR(U16(op, "operation type"));
       sm.operation = op;
@@ -382,7 +412,7 @@ Status Reader::ReadSubmesh(const ChunkHeader& h, std::size_t index) {
     } else if (c.id == M_SUBMESH_BONE_ASSIGNMENT) {
       RETURN_IF_ERROR(ReadBoneAssignment(c, sm.bone_assignments.emplace_back()));
     } else if (c.id == M_SUBMESH_TEXTURE_ALIAS) {
-      Open(c, "M_SUBMESH_TEXTURE_ALIAS");
+      RETURN_IF_ERROR(Open(c, "M_SUBMESH_TEXTURE_ALIAS"));
       model::TextureAlias& ta = sm.texture_aliases.emplace_back();
       RETURN_IF_ERROR(String(ta.alias, "alias name"));
       RETURN_IF_ERROR(String(ta.texture, "texture name"));
@@ -397,7 +427,7 @@ Status Reader::ReadSubmesh(const ChunkHeader& h, std::size_t index) {
 }
 
 Status Reader::ReadGeometry(const ChunkHeader& h, VertexData& vd, const std::string& name) {
-  Open(h, name);
+  RETURN_IF_ERROR(Open(h, name));
   std::size_t at = h.start;
   RETURN_IF_ERROR(U32(vd.vertex_count, "vertex count"));
   if (version_->legacy_geometry) {
@@ -425,10 +455,10 @@ Status Reader::ReadGeometry(const ChunkHeader& h, VertexData& vd, const std::str
 }
 
 Status Reader::ReadDeclaration(const ChunkHeader& h, VertexData& vd) {
-  Open(h, "M_GEOMETRY_VERTEX_DECLARATION");
+  RETURN_IF_ERROR(Open(h, "M_GEOMETRY_VERTEX_DECLARATION"));
   ChunkHeader e;
   while (PeekHeader(e) && e.id == M_GEOMETRY_VERTEX_ELEMENT) {
-    Open(e, "M_GEOMETRY_VERTEX_ELEMENT[" + std::to_string(vd.elements.size()) + "]");
+    RETURN_IF_ERROR(Open(e, "M_GEOMETRY_VERTEX_ELEMENT[" + std::to_string(vd.elements.size()) + "]"));
     model::VertexElement& el = vd.elements.emplace_back();
     RETURN_IF_ERROR(U16(el.source, "source"));
     RETURN_IF_ERROR(U16(el.type, "type"));
@@ -448,7 +478,7 @@ Status Reader::ReadDeclaration(const ChunkHeader& h, VertexData& vd) {
 }
 
 Status Reader::ReadVertexBuffer(const ChunkHeader& h, VertexData& vd) {
-  Open(h, "M_GEOMETRY_VERTEX_BUFFER[" + std::to_string(vd.buffers.size()) + "]");
+  RETURN_IF_ERROR(Open(h, "M_GEOMETRY_VERTEX_BUFFER[" + std::to_string(vd.buffers.size()) + "]"));
   model::VertexBuffer& b = vd.buffers.emplace_back();
   RETURN_IF_ERROR(U16(b.bind_index, "bind index"));
   RETURN_IF_ERROR(U16(b.vertex_size, "vertex size"));
@@ -458,7 +488,7 @@ Status Reader::ReadVertexBuffer(const ChunkHeader& h, VertexData& vd) {
   ChunkHeader d;
   if (!PeekHeader(d) || d.id != M_GEOMETRY_VERTEX_BUFFER_DATA)
     return Error("missing M_GEOMETRY_VERTEX_BUFFER_DATA after M_GEOMETRY_VERTEX_BUFFER");
-  Open(d, "M_GEOMETRY_VERTEX_BUFFER_DATA");
+  RETURN_IF_ERROR(Open(d, "M_GEOMETRY_VERTEX_BUFFER_DATA"));
   RETURN_IF_ERROR(NeedRecords("vertex", vd.vertex_count, b.vertex_size));
   std::span<const std::uint8_t> data;
   in_.ReadBytes(std::size_t{vd.vertex_count} * b.vertex_size, data);
@@ -468,6 +498,13 @@ Status Reader::ReadVertexBuffer(const ChunkHeader& h, VertexData& vd) {
 }
 
 Status Reader::ValidateGeometry(VertexData& vd, std::size_t at) {
+  for (const model::VertexElement& e : vd.elements)
+    if (vd.FindBuffer(e.source) == nullptr)
+      return ErrorAt(at, "vertex element " + std::string(model::SemanticName(e.semantic)) +
+                             " refers to source " + std::to_string(e.source) +
+                             ", which has no vertex buffer");
+  if (vd.vertex_count > 0 && vd.buffers.empty())
+    return ErrorAt(at, std::to_string(vd.vertex_count) + " vertices but no vertex buffer");
   for (const model::VertexBuffer& b : vd.buffers) {
     std::uint32_t sum = 0;
     for (const model::VertexElement& e : vd.elements) {
@@ -516,13 +553,13 @@ Status Reader::ReadLegacyGeometryChildren(VertexData& vd) {
   ChunkHeader c;
   while (PeekHeader(c)) {
     if (c.id == 0x5100) {
-      Open(c, "M_GEOMETRY_NORMALS");
+      RETURN_IF_ERROR(Open(c, "M_GEOMETRY_NORMALS"));
       RETURN_IF_ERROR(read_words(add(model::kFloat3, model::kNormal, 0, 12), 3));
     } else if (c.id == 0x5200) {
-      Open(c, "M_GEOMETRY_COLOURS");
+      RETURN_IF_ERROR(Open(c, "M_GEOMETRY_COLOURS"));
       RETURN_IF_ERROR(read_words(add(model::kColour, model::kDiffuse, 0, 4), 1));
     } else if (c.id == M_GEOMETRY_TEXCOORDS) {
-      Open(c, "M_GEOMETRY_TEXCOORDS");
+      RETURN_IF_ERROR(Open(c, "M_GEOMETRY_TEXCOORDS"));
       std::uint16_t dims = 0;
       RETURN_IF_ERROR(U16(dims, "texture coordinate dimensions"));
       if (dims < 1 || dims > 3) return Error("texture coordinate dimensions must be 1 to 3");
@@ -547,7 +584,7 @@ Status Reader::ReadLegacyGeometryChildren(VertexData& vd) {
 }
 
 Status Reader::ReadLod(const ChunkHeader& h) {
-  Open(h, "M_MESH_LOD_LEVEL");
+  RETURN_IF_ERROR(Open(h, "M_MESH_LOD_LEVEL"));
   model::Lod& lod = asset_.lod.emplace();
   lod.layout = version_->lod_layout;
   if (lod.layout != model::LodLayout::kV1_4) {
@@ -572,7 +609,7 @@ Status Reader::ReadLod(const ChunkHeader& h) {
         return Error("invalid LOD usage: expected M_MESH_LOD_MANUAL or M_MESH_LOD_GENERATED "
                      "for level " + std::to_string(i + 1));
       level.manual = c.id == M_MESH_LOD_MANUAL;
-      Open(c, std::string(ChunkName(c.id)) + tag);
+      RETURN_IF_ERROR(Open(c, std::string(ChunkName(c.id)) + tag));
       RETURN_IF_ERROR(F32(level.value, "LOD value"));
       if (level.manual) {
         RETURN_IF_ERROR(String(level.manual_mesh_name, "manual LOD mesh name"));
@@ -584,13 +621,13 @@ Status Reader::ReadLod(const ChunkHeader& h) {
     }
     if (!have || c.id != M_MESH_LOD_USAGE)
       return Error("missing M_MESH_LOD_USAGE for level " + std::to_string(i + 1));
-    Open(c, "M_MESH_LOD_USAGE" + tag);
+    RETURN_IF_ERROR(Open(c, "M_MESH_LOD_USAGE" + tag));
     RETURN_IF_ERROR(F32(level.value, "LOD value"));
     level.manual = lod.manual_flag;
     if (lod.manual_flag) {
       ChunkHeader m;
       if (!PeekHeader(m) || m.id != M_MESH_LOD_MANUAL) return Error("missing M_MESH_LOD_MANUAL");
-      Open(m, "M_MESH_LOD_MANUAL");
+      RETURN_IF_ERROR(Open(m, "M_MESH_LOD_MANUAL"));
       RETURN_IF_ERROR(String(level.manual_mesh_name, "manual LOD mesh name"));
       RETURN_IF_ERROR(Close());
     } else {
@@ -600,7 +637,7 @@ Status Reader::ReadLod(const ChunkHeader& h) {
         ChunkHeader g;
         if (!PeekHeader(g) || g.id != M_MESH_LOD_GENERATED)
           return Error("missing M_MESH_LOD_GENERATED for submesh " + std::to_string(s));
-        Open(g, "M_MESH_LOD_GENERATED[" + std::to_string(s) + "]");
+        RETURN_IF_ERROR(Open(g, "M_MESH_LOD_GENERATED[" + std::to_string(s) + "]"));
         model::LodSubmeshIndices& li = level.submeshes[s];
         bool is_32bit = false;
         RETURN_IF_ERROR(U32(li.index_count, "LOD index count"));
@@ -637,11 +674,11 @@ Status Reader::ReadLodGenerated100(model::LodLevel& level, std::size_t level_num
 }
 
 Status Reader::ReadEdgeLists(const ChunkHeader& h) {
-  Open(h, "M_EDGE_LISTS");
+  RETURN_IF_ERROR(Open(h, "M_EDGE_LISTS"));
   auto& lists = asset_.edge_lists.emplace();
   ChunkHeader c;
   while (PeekHeader(c) && c.id == M_EDGE_LIST_LOD) {
-    Open(c, "M_EDGE_LIST_LOD[" + std::to_string(lists.size()) + "]");
+    RETURN_IF_ERROR(Open(c, "M_EDGE_LIST_LOD[" + std::to_string(lists.size()) + "]"));
     model::EdgeListLod& lod = lists.emplace_back();
     RETURN_IF_ERROR(U16(lod.lod_index, "LOD index"));
     RETURN_IF_ERROR(Bool(lod.is_manual, "isManual"));
@@ -670,7 +707,7 @@ Status Reader::ReadEdgeLists(const ChunkHeader& h) {
         if (!PeekHeader(gh) || gh.id != M_EDGE_GROUP)
           return Error("missing M_EDGE_GROUP " + std::to_string(g) + " of " +
                        std::to_string(groups));
-        Open(gh, "M_EDGE_GROUP[" + std::to_string(g) + "]");
+        RETURN_IF_ERROR(Open(gh, "M_EDGE_GROUP[" + std::to_string(g) + "]"));
         model::EdgeGroup& group = lod.groups[g];
         RETURN_IF_ERROR(U32(group.vertex_set, "vertex set"));
         if (version_->edge_closed_and_ranges) {
@@ -699,11 +736,11 @@ Status Reader::ReadEdgeLists(const ChunkHeader& h) {
 }
 
 Status Reader::ReadPoses(const ChunkHeader& h) {
-  Open(h, "M_POSES");
+  RETURN_IF_ERROR(Open(h, "M_POSES"));
   auto& poses = asset_.poses.emplace();
   ChunkHeader c;
   while (PeekHeader(c) && c.id == M_POSE) {
-    Open(c, "M_POSE[" + std::to_string(poses.size()) + "]");
+    RETURN_IF_ERROR(Open(c, "M_POSE[" + std::to_string(poses.size()) + "]"));
     model::Pose& pose = poses.emplace_back();
     RETURN_IF_ERROR(String(pose.name, "pose name"));
     RETURN_IF_ERROR(U16(pose.target, "pose target"));
@@ -714,7 +751,7 @@ Status Reader::ReadPoses(const ChunkHeader& h) {
     }
     ChunkHeader v;
     while (PeekHeader(v) && v.id == M_POSE_VERTEX) {
-      Open(v, "M_POSE_VERTEX[" + std::to_string(pose.vertices.size()) + "]");
+      RETURN_IF_ERROR(Open(v, "M_POSE_VERTEX[" + std::to_string(pose.vertices.size()) + "]"));
       model::PoseVertex& pv = pose.vertices.emplace_back();
       RETURN_IF_ERROR(U32(pv.index, "pose vertex index"));
       RETURN_IF_ERROR(F32s(pv.offset, 3, "pose offset"));
@@ -727,7 +764,7 @@ Status Reader::ReadPoses(const ChunkHeader& h) {
 }
 
 Status Reader::ReadAnimations(const ChunkHeader& h) {
-  Open(h, "M_ANIMATIONS");
+  RETURN_IF_ERROR(Open(h, "M_ANIMATIONS"));
   auto& anims = asset_.animations.emplace();
   ChunkHeader c;
   while (PeekHeader(c) && c.id == M_ANIMATION)
@@ -736,13 +773,13 @@ Status Reader::ReadAnimations(const ChunkHeader& h) {
 }
 
 Status Reader::ReadAnimation(const ChunkHeader& h, model::Animation& anim, std::size_t index) {
-  Open(h, "M_ANIMATION[" + std::to_string(index) + "]");
+  RETURN_IF_ERROR(Open(h, "M_ANIMATION[" + std::to_string(index) + "]"));
   RETURN_IF_ERROR(String(anim.name, "animation name"));
   RETURN_IF_ERROR(F32(anim.length, "animation length"));
   ChunkHeader c;
   if (PeekHeader(c) && c.id == M_ANIMATION_BASEINFO) {
     std::size_t start = in_.offset();
-    Open(c, "M_ANIMATION_BASEINFO");
+    RETURN_IF_ERROR(Open(c, "M_ANIMATION_BASEINFO"));
     model::AnimationBaseInfo& bi = anim.base_info.emplace();
     RETURN_IF_ERROR(String(bi.base_animation, "base animation name"));
     RETURN_IF_ERROR(F32(bi.base_time, "base keyframe time"));
@@ -755,13 +792,13 @@ Status Reader::ReadAnimation(const ChunkHeader& h, model::Animation& anim, std::
 }
 
 Status Reader::ReadTrack(const ChunkHeader& h, model::AnimationTrack& track, std::size_t index) {
-  Open(h, "M_ANIMATION_TRACK[" + std::to_string(index) + "]");
+  RETURN_IF_ERROR(Open(h, "M_ANIMATION_TRACK[" + std::to_string(index) + "]"));
   RETURN_IF_ERROR(U16(track.type, "track type"));
   RETURN_IF_ERROR(U16(track.target, "track target"));
   ChunkHeader c;
   while (PeekHeader(c) &&
          (c.id == M_ANIMATION_MORPH_KEYFRAME || c.id == M_ANIMATION_POSE_KEYFRAME)) {
-    Open(c, std::string(ChunkName(c.id)) + "[" + std::to_string(track.keyframes.size()) + "]");
+    RETURN_IF_ERROR(Open(c, std::string(ChunkName(c.id)) + "[" + std::to_string(track.keyframes.size()) + "]"));
     model::Keyframe& kf = track.keyframes.emplace_back();
     kf.kind = c.id;
     RETURN_IF_ERROR(F32(kf.time, "keyframe time"));
@@ -781,7 +818,7 @@ Status Reader::ReadTrack(const ChunkHeader& h, model::AnimationTrack& track, std
     } else {
       ChunkHeader r;
       while (PeekHeader(r) && r.id == M_ANIMATION_POSE_REF) {
-        Open(r, "M_ANIMATION_POSE_REF[" + std::to_string(kf.pose_refs.size()) + "]");
+        RETURN_IF_ERROR(Open(r, "M_ANIMATION_POSE_REF[" + std::to_string(kf.pose_refs.size()) + "]"));
         model::PoseRef& ref = kf.pose_refs.emplace_back();
         RETURN_IF_ERROR(U16(ref.pose_index, "pose index"));
         RETURN_IF_ERROR(F32(ref.influence, "influence"));
@@ -794,7 +831,7 @@ Status Reader::ReadTrack(const ChunkHeader& h, model::AnimationTrack& track, std
 }
 
 Status Reader::ReadExtremes(const ChunkHeader& h) {
-  Open(h, "M_TABLE_EXTREMES[" + std::to_string(asset_.extremes.size()) + "]");
+  RETURN_IF_ERROR(Open(h, "M_TABLE_EXTREMES[" + std::to_string(asset_.extremes.size()) + "]"));
   model::Extremes& ex = asset_.extremes.emplace_back();
   RETURN_IF_ERROR(U16(ex.submesh, "submesh index"));
   // The one place where Ogre takes a count from the length.
