@@ -34,8 +34,8 @@ struct Format {
   Result<model::Asset> (*read)(std::span<const std::uint8_t> bytes, Diagnostics& diag,
                                const ReadOptions& options);
   // nullptr when the format cannot be written.
-  Result<std::vector<std::uint8_t>> (*write)(const model::Asset& asset,
-                                             const WriteOptions& options, Diagnostics& diag);
+  Result<std::vector<std::uint8_t>> (*write)(const model::Asset& asset, const WriteOptions& options,
+                                             Diagnostics& diag);
 };
 
 }  // namespace meshpress::formats

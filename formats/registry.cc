@@ -19,15 +19,13 @@ Result<model::Asset> ReadOgreBinary(std::span<const std::uint8_t> bytes, Diagnos
 }
 
 Result<std::vector<std::uint8_t>> WriteOgreBinary(const model::Asset& asset,
-                                                  const WriteOptions& options,
-                                                  Diagnostics& diag) {
+                                                  const WriteOptions& options, Diagnostics& diag) {
   ogre_binary::WriteOptions o;
   if (!options.version.empty()) {
     const ogre_binary::VersionTraits* v = ogre_binary::FindVersionByName(options.version);
     if (v == nullptr || !v->writable)
-      return Status(ErrorCode::kUnsupported,
-                    "unknown Ogre mesh version '" + options.version +
-                        "' (use 1.100, 1.8, 1.7, 1.4 or 1.0)");
+      return Status(ErrorCode::kUnsupported, "unknown Ogre mesh version '" + options.version +
+                                                 "' (use 1.100, 1.8, 1.7, 1.4 or 1.0)");
     o.version = std::string(v->header);
   }
   o.byte_order = options.byte_order;
@@ -73,12 +71,12 @@ const Format* FindFormatByPath(const std::string& path) {
 Result<model::Asset> ReadAsset(const std::string& path, std::span<const std::uint8_t> bytes,
                                Diagnostics& diag, const ReadOptions& options) {
   const Format* format = FindFormatByPath(path);
-  if (format == nullptr)
-    return InvalidInput("unknown file type (extension) of '" + path + "'");
+  if (format == nullptr) return InvalidInput("unknown file type (extension) of '" + path + "'");
   if (!bytes.empty() && format->probe(bytes) == 0) {
     std::string also;
     for (const Format& f : Registry())
-      if (&f != format && f.probe(bytes) > 0) also = " (its content looks like " + std::string(f.id) + ")";
+      if (&f != format && f.probe(bytes) > 0)
+        also = " (its content looks like " + std::string(f.id) + ")";
     return InvalidInput("'" + path + "' has the extension of " + std::string(format->id) +
                             " but its content is not" + also,
                         "offset 0x0");

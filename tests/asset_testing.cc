@@ -31,9 +31,11 @@ std::string GeometryDifference(const std::string& name, const model::VertexData&
 
 std::string AssetDifference(const model::Asset& a, const model::Asset& b) {
   if (a == b) return "";
-  if (!(a.source == b.source)) return "source (" + a.source.version + " vs " + b.source.version + ")";
+  if (!(a.source == b.source))
+    return "source (" + a.source.version + " vs " + b.source.version + ")";
   if (a.skeletally_animated != b.skeletally_animated) return "skeletally_animated";
-  if (a.shared_geometry.has_value() != b.shared_geometry.has_value()) return "shared_geometry presence";
+  if (a.shared_geometry.has_value() != b.shared_geometry.has_value())
+    return "shared_geometry presence";
   if (a.shared_geometry) {
     std::string d = GeometryDifference("shared_geometry", *a.shared_geometry, *b.shared_geometry);
     if (!d.empty()) return d;
@@ -52,7 +54,8 @@ std::string AssetDifference(const model::Asset& a, const model::Asset& b) {
       if (!d.empty()) return d;
     }
     if (x.operation != y.operation) return n + ".operation";
-    std::string d = VectorDifference(n + ".bone_assignments", x.bone_assignments, y.bone_assignments);
+    std::string d =
+        VectorDifference(n + ".bone_assignments", x.bone_assignments, y.bone_assignments);
     if (!d.empty()) return d;
     if (!(x.texture_aliases == y.texture_aliases)) return n + ".texture_aliases";
     if (x.child_order != y.child_order) return n + ".child_order";

@@ -95,8 +95,8 @@ std::string Name(const ::testing::TestParamInfo<std::filesystem::path>& info) {
   return s;
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, OgreCorpus,
-                         ::testing::ValuesIn(testing::CorpusFiles("ogre")), Name);
+INSTANTIATE_TEST_SUITE_P(Corpus, OgreCorpus, ::testing::ValuesIn(testing::CorpusFiles("ogre")),
+                         Name);
 
 TEST(OgreCorpusInventory, HasTheFiftyOneFiles) {
   EXPECT_EQ(testing::CorpusFiles("ogre").size(), 51u);

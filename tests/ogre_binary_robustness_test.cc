@@ -18,10 +18,9 @@ namespace ob = formats::ogre_binary;
 
 // v1.100 files (exact lengths) of every family: small geometry, shared geometry with 32-bit
 // indices, edge lists, bone assignments, LOD, poses and animations.
-const char* const kFiles[] = {"testmirroreduvmesh.mesh", "models_cube.mesh", "models_column.mesh",
-                              "models_Barrel.mesh",      "models_WoodPallet.mesh",
-                              "models_robot.mesh",       "models_ogrehead.mesh",
-                              "models_facial.mesh"};
+const char* const kFiles[] = {
+    "testmirroreduvmesh.mesh", "models_cube.mesh",  "models_column.mesh",   "models_Barrel.mesh",
+    "models_WoodPallet.mesh",  "models_robot.mesh", "models_ogrehead.mesh", "models_facial.mesh"};
 
 void ExpectCleanError(std::span<const std::uint8_t> bytes, const std::string& what) {
   Diagnostics diag;
@@ -37,7 +36,8 @@ TEST(OgreBinaryRobustness, EveryPrefixIsRejected) {
   for (const char* name : kFiles) {
     std::vector<std::uint8_t> bytes = testing::ReadBytes(testing::CorpusFile("ogre", name));
     for (std::size_t len = 0; len < bytes.size(); ++len) {
-      ExpectCleanError(std::span(bytes).first(len), std::string(name) + " prefix " + std::to_string(len));
+      ExpectCleanError(std::span(bytes).first(len),
+                       std::string(name) + " prefix " + std::to_string(len));
       if (::testing::Test::HasFailure()) return;
     }
   }

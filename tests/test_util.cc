@@ -43,7 +43,8 @@ std::vector<std::uint8_t> ReadBytes(const fs::path& path) {
 
 void WriteBytes(const fs::path& path, const std::vector<std::uint8_t>& bytes) {
   std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
@@ -52,13 +53,15 @@ std::string ReadText(const fs::path& path) {
   return {b.begin(), b.end()};
 }
 
-std::string FirstDifference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+std::string FirstDifference(const std::vector<std::uint8_t>& a,
+                            const std::vector<std::uint8_t>& b) {
   std::size_t n = std::min(a.size(), b.size());
   for (std::size_t i = 0; i < n; ++i) {
     if (a[i] != b[i]) {
       char buf[128];
-      std::snprintf(buf, sizeof buf, "first difference at byte 0x%zx: %02x vs %02x (sizes %zu, %zu)",
-                    i, a[i], b[i], a.size(), b.size());
+      std::snprintf(buf, sizeof buf,
+                    "first difference at byte 0x%zx: %02x vs %02x (sizes %zu, %zu)", i, a[i], b[i],
+                    a.size(), b.size());
       return buf;
     }
   }

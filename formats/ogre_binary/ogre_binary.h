@@ -16,11 +16,11 @@ namespace meshpress::formats::ogre_binary {
 
 // One chunk as the reader found it (for `meshpress info --chunks` and tests).
 struct ChunkSpan {
-  std::size_t offset = 0;       // of the chunk header
+  std::size_t offset = 0;  // of the chunk header
   std::uint16_t id = 0;
   std::uint32_t stored_length = 0;
   std::uint64_t parsed_length = 0;  // what the content took
-  int depth = 0;                // 0 for M_MESH
+  int depth = 0;                    // 0 for M_MESH
 };
 
 struct ReadOptions {

@@ -58,8 +58,8 @@ class Reader {
     return InvalidInput(std::move(message), Location(offset));
   }
   Status Truncated(const char* what, std::uint64_t need) const {
-    return Error(std::string("truncated: ") + what + " needs " + std::to_string(need) +
-                 " bytes, " + std::to_string(in_.remaining()) + " left");
+    return Error(std::string("truncated: ") + what + " needs " + std::to_string(need) + " bytes, " +
+                 std::to_string(in_.remaining()) + " left");
   }
   // Fails unless `count` records of `record_size` bytes fit in what is left of the file.
   Status NeedRecords(const char* what, std::uint64_t count, std::uint64_t record_size) const {
@@ -94,8 +94,7 @@ class Reader {
     in_.Skip(kChunkHeaderSize);
     if (options_.chunk_map != nullptr) {
       chunk_index_.push_back(options_.chunk_map->size());
-      options_.chunk_map->push_back(
-          {h.start, h.id, h.length, 0, static_cast<int>(frames_.size())});
+      options_.chunk_map->push_back({h.start, h.id, h.length, 0, static_cast<int>(frames_.size())});
     }
     frames_.push_back({std::move(name), h.start, h.length, 0});
     return Status::Ok();
@@ -175,11 +174,10 @@ Status Reader::Close() {
                        " but its content is " + std::to_string(parsed) + " bytes";
     if (exact()) {
       frames_.push_back(f);  // report the chunk itself in the path
-      Status s = ErrorAt(f.start, what +
-                                      (f.start + std::uint64_t{f.declared} > in_.size()
-                                           ? " (the file is truncated or corrupt)"
-                                           : " (corrupt file, or written by a tool that "
-                                             "stores wrong lengths: try --ignore-lengths)"));
+      Status s = ErrorAt(f.start, what + (f.start + std::uint64_t{f.declared} > in_.size()
+                                              ? " (the file is truncated or corrupt)"
+                                              : " (corrupt file, or written by a tool that "
+                                                "stores wrong lengths: try --ignore-lengths)"));
       frames_.pop_back();
       return s;
     }
@@ -257,8 +255,9 @@ Result<Asset> Reader::Run() {
       return ErrorAt(at, std::to_string(rest.size()) +
                              " bytes after the end of M_MESH: unknown chunk or corrupt file");
     asset_.trailing_bytes.assign(rest.begin(), rest.end());
-    diag_.Note("trailing_bytes", Location(at) + ": " + std::to_string(rest.size()) +
-                                     " bytes after M_MESH that Ogre does not read; kept as they are");
+    diag_.Note("trailing_bytes",
+               Location(at) + ": " + std::to_string(rest.size()) +
+                   " bytes after M_MESH that Ogre does not read; kept as they are");
   }
   if (length_mismatches_ > 0)
     diag_.Note("chunk_lengths", std::to_string(length_mismatches_) +
@@ -315,7 +314,8 @@ Status Reader::ReadMesh(const ChunkHeader& h) {
         auto& names = asset_.submesh_names.emplace();
         ChunkHeader e;
         while (PeekHeader(e) && e.id == M_SUBMESH_NAME_TABLE_ELEMENT) {
-          RETURN_IF_ERROR(Open(e, "M_SUBMESH_NAME_TABLE_ELEMENT[" + std::to_string(names.size()) + "]"));
+          RETURN_IF_ERROR(
+              Open(e, "M_SUBMESH_NAME_TABLE_ELEMENT[" + std::to_string(names.size()) + "]"));
           model::SubMeshName& n = names.emplace_back();
           RETURN_IF_ERROR(U16(n.index, "submesh index"));
           RETURN_IF_ERROR(String(n.name, "submesh name"));
@@ -347,8 +347,8 @@ Status Reader::ReadMesh(const ChunkHeader& h) {
             c.length > in_.remaining())
           goto done;
         RETURN_IF_ERROR(ReadOpaque(c, asset_.opaque_chunks.emplace_back()));
-        diag_.Note("unknown_chunks", Location(c.start) + ": unknown chunk id " +
-                                         HexOffset(c.id) + " (" + std::to_string(c.length) +
+        diag_.Note("unknown_chunks", Location(c.start) + ": unknown chunk id " + HexOffset(c.id) +
+                                         " (" + std::to_string(c.length) +
                                          " bytes) kept as it is; Ogre stops reading there");
         order.push_back(kOpaqueMarker);
         continue;
@@ -458,7 +458,8 @@ Status Reader::ReadDeclaration(const ChunkHeader& h, VertexData& vd) {
   RETURN_IF_ERROR(Open(h, "M_GEOMETRY_VERTEX_DECLARATION"));
   ChunkHeader e;
   while (PeekHeader(e) && e.id == M_GEOMETRY_VERTEX_ELEMENT) {
-    RETURN_IF_ERROR(Open(e, "M_GEOMETRY_VERTEX_ELEMENT[" + std::to_string(vd.elements.size()) + "]"));
+    RETURN_IF_ERROR(
+        Open(e, "M_GEOMETRY_VERTEX_ELEMENT[" + std::to_string(vd.elements.size()) + "]"));
     model::VertexElement& el = vd.elements.emplace_back();
     RETURN_IF_ERROR(U16(el.source, "source"));
     RETURN_IF_ERROR(U16(el.type, "type"));
@@ -606,8 +607,10 @@ Status Reader::ReadLod(const ChunkHeader& h) {
     std::string tag = "[" + std::to_string(i + 1) + "]";
     if (lod.layout == model::LodLayout::kV1_100) {
       if (!have || (c.id != M_MESH_LOD_MANUAL && c.id != M_MESH_LOD_GENERATED))
-        return Error("invalid LOD usage: expected M_MESH_LOD_MANUAL or M_MESH_LOD_GENERATED "
-                     "for level " + std::to_string(i + 1));
+        return Error(
+            "invalid LOD usage: expected M_MESH_LOD_MANUAL or M_MESH_LOD_GENERATED "
+            "for level " +
+            std::to_string(i + 1));
       level.manual = c.id == M_MESH_LOD_MANUAL;
       RETURN_IF_ERROR(Open(c, std::string(ChunkName(c.id)) + tag));
       RETURN_IF_ERROR(F32(level.value, "LOD value"));
@@ -798,7 +801,8 @@ Status Reader::ReadTrack(const ChunkHeader& h, model::AnimationTrack& track, std
   ChunkHeader c;
   while (PeekHeader(c) &&
          (c.id == M_ANIMATION_MORPH_KEYFRAME || c.id == M_ANIMATION_POSE_KEYFRAME)) {
-    RETURN_IF_ERROR(Open(c, std::string(ChunkName(c.id)) + "[" + std::to_string(track.keyframes.size()) + "]"));
+    RETURN_IF_ERROR(
+        Open(c, std::string(ChunkName(c.id)) + "[" + std::to_string(track.keyframes.size()) + "]"));
     model::Keyframe& kf = track.keyframes.emplace_back();
     kf.kind = c.id;
     RETURN_IF_ERROR(F32(kf.time, "keyframe time"));
@@ -813,12 +817,13 @@ Status Reader::ReadTrack(const ChunkHeader& h, model::AnimationTrack& track, std
       if (target == nullptr)
         return Error("morph keyframe: track target " + std::to_string(track.target) +
                      " has no vertex data");
-      RETURN_IF_ERROR(FloatArray(std::uint64_t{target->vertex_count} * (normals ? 6 : 3),
-                                 kf.morph, "morph keyframe float"));
+      RETURN_IF_ERROR(FloatArray(std::uint64_t{target->vertex_count} * (normals ? 6 : 3), kf.morph,
+                                 "morph keyframe float"));
     } else {
       ChunkHeader r;
       while (PeekHeader(r) && r.id == M_ANIMATION_POSE_REF) {
-        RETURN_IF_ERROR(Open(r, "M_ANIMATION_POSE_REF[" + std::to_string(kf.pose_refs.size()) + "]"));
+        RETURN_IF_ERROR(
+            Open(r, "M_ANIMATION_POSE_REF[" + std::to_string(kf.pose_refs.size()) + "]"));
         model::PoseRef& ref = kf.pose_refs.emplace_back();
         RETURN_IF_ERROR(U16(ref.pose_index, "pose index"));
         RETURN_IF_ERROR(F32(ref.influence, "influence"));
@@ -836,8 +841,8 @@ Status Reader::ReadExtremes(const ChunkHeader& h) {
   RETURN_IF_ERROR(U16(ex.submesh, "submesh index"));
   // The one place where Ogre takes a count from the length.
   if (h.length < 8 || (h.length - 8) % 12 != 0)
-    return ErrorAt(h.start, "M_TABLE_EXTREMES length " + std::to_string(h.length) +
-                                " is not 8 + 12 * points");
+    return ErrorAt(
+        h.start, "M_TABLE_EXTREMES length " + std::to_string(h.length) + " is not 8 + 12 * points");
   RETURN_IF_ERROR(FloatArray((h.length - 8) / 4, ex.points, "extremes float"));
   return Close();
 }

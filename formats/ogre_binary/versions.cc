@@ -18,16 +18,16 @@ constexpr std::array<VersionTraits, 7> kVersions = {{
      true, true},
     {"[MeshSerializer_v1.8]", "1.8", 80, true, false, false, LodLayout::kV1_8, true, true, true,
      false},
-    {"[MeshSerializer_v1.41]", "1.7", 41, true, false, false, LodLayout::kV1_8, true, true,
-     false, false},
-    {"[MeshSerializer_v1.40]", "1.4", 40, true, false, false, LodLayout::kV1_4, true, true,
-     false, false},
-    {"[MeshSerializer_v1.30]", "1.0", 30, true, false, false, LodLayout::kV1_4, true, false,
-     false, false},
+    {"[MeshSerializer_v1.41]", "1.7", 41, true, false, false, LodLayout::kV1_8, true, true, false,
+     false},
+    {"[MeshSerializer_v1.40]", "1.4", 40, true, false, false, LodLayout::kV1_4, true, true, false,
+     false},
+    {"[MeshSerializer_v1.30]", "1.0", 30, true, false, false, LodLayout::kV1_4, true, false, false,
+     false},
     {"[MeshSerializer_v1.20]", "1.20", 20, false, true, false, LodLayout::kV1_4, false, false,
      false, false},
-    {"[MeshSerializer_v1.10]", "1.10-legacy", 10, false, true, true, LodLayout::kV1_4, false,
-     false, false, false},
+    {"[MeshSerializer_v1.10]", "1.10-legacy", 10, false, true, true, LodLayout::kV1_4, false, false,
+     false, false},
 }};
 
 }  // namespace
@@ -60,42 +60,78 @@ const VersionTraits& LatestVersion() { return kVersions[0]; }
 
 std::string_view ChunkName(std::uint16_t id) {
   switch (id) {
-    case M_HEADER: return "M_HEADER";
-    case M_MESH: return "M_MESH";
-    case M_SUBMESH: return "M_SUBMESH";
-    case M_SUBMESH_OPERATION: return "M_SUBMESH_OPERATION";
-    case M_SUBMESH_BONE_ASSIGNMENT: return "M_SUBMESH_BONE_ASSIGNMENT";
-    case M_SUBMESH_TEXTURE_ALIAS: return "M_SUBMESH_TEXTURE_ALIAS";
-    case M_GEOMETRY: return "M_GEOMETRY";
-    case M_GEOMETRY_VERTEX_DECLARATION: return "M_GEOMETRY_VERTEX_DECLARATION";
-    case M_GEOMETRY_VERTEX_ELEMENT: return "M_GEOMETRY_VERTEX_ELEMENT";
-    case M_GEOMETRY_VERTEX_BUFFER: return "M_GEOMETRY_VERTEX_BUFFER";
-    case M_GEOMETRY_VERTEX_BUFFER_DATA: return "M_GEOMETRY_VERTEX_BUFFER_DATA";
-    case M_GEOMETRY_TEXCOORDS: return "M_GEOMETRY_TEXCOORDS";
-    case M_MESH_SKELETON_LINK: return "M_MESH_SKELETON_LINK";
-    case M_MESH_BONE_ASSIGNMENT: return "M_MESH_BONE_ASSIGNMENT";
-    case M_MESH_LOD_LEVEL: return "M_MESH_LOD_LEVEL";
-    case M_MESH_LOD_USAGE: return "M_MESH_LOD_USAGE";
-    case M_MESH_LOD_MANUAL: return "M_MESH_LOD_MANUAL";
-    case M_MESH_LOD_GENERATED: return "M_MESH_LOD_GENERATED";
-    case M_MESH_BOUNDS: return "M_MESH_BOUNDS";
-    case M_SUBMESH_NAME_TABLE: return "M_SUBMESH_NAME_TABLE";
-    case M_SUBMESH_NAME_TABLE_ELEMENT: return "M_SUBMESH_NAME_TABLE_ELEMENT";
-    case M_EDGE_LISTS: return "M_EDGE_LISTS";
-    case M_EDGE_LIST_LOD: return "M_EDGE_LIST_LOD";
-    case M_EDGE_GROUP: return "M_EDGE_GROUP";
-    case M_POSES: return "M_POSES";
-    case M_POSE: return "M_POSE";
-    case M_POSE_VERTEX: return "M_POSE_VERTEX";
-    case M_ANIMATIONS: return "M_ANIMATIONS";
-    case M_ANIMATION: return "M_ANIMATION";
-    case M_ANIMATION_BASEINFO: return "M_ANIMATION_BASEINFO";
-    case M_ANIMATION_TRACK: return "M_ANIMATION_TRACK";
-    case M_ANIMATION_MORPH_KEYFRAME: return "M_ANIMATION_MORPH_KEYFRAME";
-    case M_ANIMATION_POSE_KEYFRAME: return "M_ANIMATION_POSE_KEYFRAME";
-    case M_ANIMATION_POSE_REF: return "M_ANIMATION_POSE_REF";
-    case M_TABLE_EXTREMES: return "M_TABLE_EXTREMES";
-    default: return "";
+    case M_HEADER:
+      return "M_HEADER";
+    case M_MESH:
+      return "M_MESH";
+    case M_SUBMESH:
+      return "M_SUBMESH";
+    case M_SUBMESH_OPERATION:
+      return "M_SUBMESH_OPERATION";
+    case M_SUBMESH_BONE_ASSIGNMENT:
+      return "M_SUBMESH_BONE_ASSIGNMENT";
+    case M_SUBMESH_TEXTURE_ALIAS:
+      return "M_SUBMESH_TEXTURE_ALIAS";
+    case M_GEOMETRY:
+      return "M_GEOMETRY";
+    case M_GEOMETRY_VERTEX_DECLARATION:
+      return "M_GEOMETRY_VERTEX_DECLARATION";
+    case M_GEOMETRY_VERTEX_ELEMENT:
+      return "M_GEOMETRY_VERTEX_ELEMENT";
+    case M_GEOMETRY_VERTEX_BUFFER:
+      return "M_GEOMETRY_VERTEX_BUFFER";
+    case M_GEOMETRY_VERTEX_BUFFER_DATA:
+      return "M_GEOMETRY_VERTEX_BUFFER_DATA";
+    case M_GEOMETRY_TEXCOORDS:
+      return "M_GEOMETRY_TEXCOORDS";
+    case M_MESH_SKELETON_LINK:
+      return "M_MESH_SKELETON_LINK";
+    case M_MESH_BONE_ASSIGNMENT:
+      return "M_MESH_BONE_ASSIGNMENT";
+    case M_MESH_LOD_LEVEL:
+      return "M_MESH_LOD_LEVEL";
+    case M_MESH_LOD_USAGE:
+      return "M_MESH_LOD_USAGE";
+    case M_MESH_LOD_MANUAL:
+      return "M_MESH_LOD_MANUAL";
+    case M_MESH_LOD_GENERATED:
+      return "M_MESH_LOD_GENERATED";
+    case M_MESH_BOUNDS:
+      return "M_MESH_BOUNDS";
+    case M_SUBMESH_NAME_TABLE:
+      return "M_SUBMESH_NAME_TABLE";
+    case M_SUBMESH_NAME_TABLE_ELEMENT:
+      return "M_SUBMESH_NAME_TABLE_ELEMENT";
+    case M_EDGE_LISTS:
+      return "M_EDGE_LISTS";
+    case M_EDGE_LIST_LOD:
+      return "M_EDGE_LIST_LOD";
+    case M_EDGE_GROUP:
+      return "M_EDGE_GROUP";
+    case M_POSES:
+      return "M_POSES";
+    case M_POSE:
+      return "M_POSE";
+    case M_POSE_VERTEX:
+      return "M_POSE_VERTEX";
+    case M_ANIMATIONS:
+      return "M_ANIMATIONS";
+    case M_ANIMATION:
+      return "M_ANIMATION";
+    case M_ANIMATION_BASEINFO:
+      return "M_ANIMATION_BASEINFO";
+    case M_ANIMATION_TRACK:
+      return "M_ANIMATION_TRACK";
+    case M_ANIMATION_MORPH_KEYFRAME:
+      return "M_ANIMATION_MORPH_KEYFRAME";
+    case M_ANIMATION_POSE_KEYFRAME:
+      return "M_ANIMATION_POSE_KEYFRAME";
+    case M_ANIMATION_POSE_REF:
+      return "M_ANIMATION_POSE_REF";
+    case M_TABLE_EXTREMES:
+      return "M_TABLE_EXTREMES";
+    default:
+      return "";
   }
 }
 

@@ -11,12 +11,12 @@
 namespace meshpress::formats::ogre_binary {
 
 struct VersionTraits {
-  std::string_view header;      // exact string, e.g. "[MeshSerializer_v1.100]"
-  std::string_view ogre_name;   // OgreMeshUpgrader's -V name: "1.100", "1.8", "1.7", ...
-  int rank;                     // larger is newer
-  bool writable;                // we write it (the legacy versions are read only)
-  bool legacy_geometry;         // v1.20 and older: inline positions, 0x5100 normals...
-  bool flip_v;                  // v1.10: readers flip 2-D texture coordinates, v = 1 - v
+  std::string_view header;     // exact string, e.g. "[MeshSerializer_v1.100]"
+  std::string_view ogre_name;  // OgreMeshUpgrader's -V name: "1.100", "1.8", "1.7", ...
+  int rank;                    // larger is newer
+  bool writable;               // we write it (the legacy versions are read only)
+  bool legacy_geometry;        // v1.20 and older: inline positions, 0x5100 normals...
+  bool flip_v;                 // v1.10: readers flip 2-D texture coordinates, v = 1 - v
   model::LodLayout lod_layout;
   bool has_edge_lists;          // v1.30+: M_EDGE_LISTS in the file
   bool edge_closed_and_ranges;  // v1.40+: isClosed, triStart, triCount

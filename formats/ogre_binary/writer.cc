@@ -20,9 +20,7 @@ namespace {
 using model::Asset;
 using model::LodLayout;
 
-Status Inconsistent(std::string message) {
-  return {ErrorCode::kProcessing, std::move(message)};
-}
+Status Inconsistent(std::string message) { return {ErrorCode::kProcessing, std::move(message)}; }
 
 // --- LOD conversion between the three layouts -----------------------------------------------
 
@@ -101,16 +99,17 @@ Result<std::optional<model::Lod>> ConvertLod(const model::Lod& in, LodLayout tar
     out.levels[i].value = converted;
   }
   if (values_changed)
-    diag.Warn("lod_values", "LOD values rounded converting between distance and squared "
-                            "distance");
+    diag.Warn("lod_values",
+              "LOD values rounded converting between distance and squared "
+              "distance");
 
   if (target == LodLayout::kV1_4) {
     out.strategy.reset();
   } else {
     out.strategy = StrategyForLayout(strategy, target);
     if (StrategyForLayout(*out.strategy, LodLayout::kV1_100) != strategy)
-      diag.Warn("lod_strategy", "LOD strategy '" + strategy + "' is stored as '" +
-                                    *out.strategy + "', which reads back as '" +
+      diag.Warn("lod_strategy", "LOD strategy '" + strategy + "' is stored as '" + *out.strategy +
+                                    "', which reads back as '" +
                                     StrategyForLayout(*out.strategy, LodLayout::kV1_100) + "'");
   }
 
@@ -300,8 +299,9 @@ Result<std::vector<std::uint8_t>> Writer::Run() {
   if (!a_.trailing_bytes.empty()) {
     out_.Bytes(a_.trailing_bytes);
     if (out_.order() != a_.source.byte_order)
-      diag_.Warn("trailing_bytes", "bytes after M_MESH copied unchanged into a file of the "
-                                   "other byte order");
+      diag_.Warn("trailing_bytes",
+                 "bytes after M_MESH copied unchanged into a file of the "
+                 "other byte order");
   }
   return out_.Take();
 }
@@ -350,8 +350,7 @@ Status Writer::WriteGeometry(const model::VertexData& vd) {
     if (b.data.size() != std::size_t{vd.vertex_count} * b.vertex_size)
       return Inconsistent("vertex buffer " + std::to_string(b.bind_index) + " holds " +
                           std::to_string(b.data.size()) + " bytes, not " +
-                          std::to_string(vd.vertex_count) + " x " +
-                          std::to_string(b.vertex_size));
+                          std::to_string(vd.vertex_count) + " x " + std::to_string(b.vertex_size));
     Begin(M_GEOMETRY_VERTEX_BUFFER);
     out_.U16(b.bind_index);
     out_.U16(b.vertex_size);
@@ -380,7 +379,8 @@ Status Writer::WriteSubmesh(const model::SubMesh& sm) {
   RETURN_IF_ERROR(Indices(sm.index, "submesh"));
   if (sm.use_shared_vertices) {
     if (sm.geometry) return Inconsistent("a submesh using shared vertices has its own geometry");
-    if (!a_.shared_geometry) return Inconsistent("a submesh uses shared vertices, but there are none");
+    if (!a_.shared_geometry)
+      return Inconsistent("a submesh uses shared vertices, but there are none");
   } else {
     if (!sm.geometry) return Inconsistent("a submesh has neither own nor shared vertices");
     RETURN_IF_ERROR(WriteGeometry(*sm.geometry));
@@ -405,8 +405,7 @@ Status Writer::WriteSubmesh(const model::SubMesh& sm) {
 }
 
 Status Writer::WriteLod(const model::Lod& stored) {
-  ASSIGN_OR_RETURN(std::optional<model::Lod> converted,
-                   ConvertLod(stored, v_.lod_layout, diag_));
+  ASSIGN_OR_RETURN(std::optional<model::Lod> converted, ConvertLod(stored, v_.lod_layout, diag_));
   if (!converted) return Status::Ok();
   const model::Lod& lod = *converted;
   if (lod.levels.size() + 1 != std::max<std::size_t>(lod.num_levels, 1))
@@ -530,8 +529,8 @@ Status Writer::WritePoses(const std::vector<model::Pose>& poses) {
     } else if (normals) {
       normals = false;
       if (!warned_pose_normals_)
-        diag_.Warn("pose_normals", "pose normals dropped: " + std::string(v_.header) +
-                                       " cannot store them");
+        diag_.Warn("pose_normals",
+                   "pose normals dropped: " + std::string(v_.header) + " cannot store them");
       warned_pose_normals_ = true;
     }
     for (const model::PoseVertex& pv : pose.vertices) {

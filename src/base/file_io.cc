@@ -21,7 +21,7 @@ Status IoError(const std::string& what, const std::string& path) {
 Result<std::vector<std::uint8_t>> ReadFile(const std::string& path) {
   int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return IoError("cannot open", path);
-  struct stat st{};
+  struct stat st {};
   if (::fstat(fd, &st) != 0) {
     Status s = IoError("cannot stat", path);
     ::close(fd);

@@ -12,7 +12,7 @@ namespace meshpress {
 struct Float32 {
   float value = 0.0f;
   constexpr Float32() = default;
-  constexpr Float32(float v) : value(v) {}  // NOLINT: implicit on purpose
+  constexpr Float32(float v) : value(v) {}            // NOLINT: implicit on purpose
   constexpr operator float() const { return value; }  // NOLINT
   std::uint32_t bits() const { return std::bit_cast<std::uint32_t>(value); }
   static Float32 FromBits(std::uint32_t b) { return Float32(std::bit_cast<float>(b)); }

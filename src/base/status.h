@@ -49,7 +49,7 @@ inline Status InvalidInput(std::string message, std::string location = {}) {
 template <typename T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : v_(std::move(value)) {}  // NOLINT: implicit on purpose
+  Result(T value) : v_(std::move(value)) {}         // NOLINT: implicit on purpose
   Result(Status status) : v_(std::move(status)) {}  // NOLINT: must not be ok
 
   bool ok() const { return std::holds_alternative<T>(v_); }
@@ -75,10 +75,10 @@ class [[nodiscard]] Result {
 #define MESHPRESS_CONCAT(a, b) MESHPRESS_CONCAT_INNER(a, b)
 
 // Returns the Status from the enclosing function when `expr` is not ok.
-#define RETURN_IF_ERROR(expr)                   \
-  do {                                          \
-    ::meshpress::Status status_ = (expr);       \
-    if (!status_.ok()) return status_;          \
+#define RETURN_IF_ERROR(expr)             \
+  do {                                    \
+    ::meshpress::Status status_ = (expr); \
+    if (!status_.ok()) return status_;    \
   } while (false)
 
 // `ASSIGN_OR_RETURN(auto x, F())`: x = F().value(), or return its Status.

@@ -74,16 +74,26 @@ AssetStats ComputeStats(const Asset& asset) {
 
 std::string OperationName(std::uint16_t op) {
   switch (op) {
-    case kPointList: return "point_list";
-    case kLineList: return "line_list";
-    case kLineStrip: return "line_strip";
-    case kTriangleList: return "triangle_list";
-    case kTriangleStrip: return "triangle_strip";
-    case kTriangleFan: return "triangle_fan";
-    case 0x42: return "line_list_adj";
-    case 0x43: return "line_strip_adj";
-    case 0x44: return "triangle_list_adj";
-    case 0x45: return "triangle_strip_adj";
+    case kPointList:
+      return "point_list";
+    case kLineList:
+      return "line_list";
+    case kLineStrip:
+      return "line_strip";
+    case kTriangleList:
+      return "triangle_list";
+    case kTriangleStrip:
+      return "triangle_strip";
+    case kTriangleFan:
+      return "triangle_fan";
+    case 0x42:
+      return "line_list_adj";
+    case 0x43:
+      return "line_strip_adj";
+    case 0x44:
+      return "triangle_list_adj";
+    case 0x45:
+      return "triangle_strip_adj";
     default:
       if (op >= 7 && op <= 38) return "patch_" + std::to_string(op - 6) + "_control_point";
       return "unknown(" + std::to_string(op) + ")";

@@ -21,7 +21,7 @@ struct VertexElement {
   std::uint16_t type = 0;      // VertexType code
   std::uint16_t semantic = 0;  // VertexSemantic code
   std::uint16_t offset = 0;
-  std::uint16_t index = 0;     // semantic index (texture coordinate set...)
+  std::uint16_t index = 0;  // semantic index (texture coordinate set...)
   bool operator==(const VertexElement&) const = default;
 };
 
@@ -77,7 +77,11 @@ struct TextureAlias {
 
 // RenderOperation::OperationType codes (ogre-mesh-format.md section 5).
 enum Operation : std::uint16_t {
-  kPointList = 1, kLineList = 2, kLineStrip = 3, kTriangleList = 4, kTriangleStrip = 5,
+  kPointList = 1,
+  kLineList = 2,
+  kLineStrip = 3,
+  kTriangleList = 4,
+  kTriangleStrip = 5,
   kTriangleFan = 6,
 };
 
@@ -196,7 +200,7 @@ struct PoseVertex {
 
 struct Pose {
   std::string name;
-  std::uint16_t target = 0;  // 0 = shared geometry, k = submesh k-1
+  std::uint16_t target = 0;              // 0 = shared geometry, k = submesh k-1
   std::optional<bool> includes_normals;  // absent before v1.8
   std::vector<PoseVertex> vertices;
   bool operator==(const Pose&) const = default;
@@ -281,7 +285,7 @@ struct Asset {
   std::optional<std::vector<Pose>> poses;
   std::optional<std::vector<Animation>> animations;
   std::vector<Extremes> extremes;
-  std::vector<OpaqueChunk> opaque_chunks;  // unknown chunks inside M_MESH, in order
+  std::vector<OpaqueChunk> opaque_chunks;    // unknown chunks inside M_MESH, in order
   std::vector<std::uint8_t> trailing_bytes;  // bytes after M_MESH at top level, as stored
   // Chunk ids of M_MESH's children in file order, with repeats (0x4000 per submesh...), and
   // the id of each opaque chunk where it stood. Empty means Ogre's writing order.

@@ -12,36 +12,69 @@ namespace meshpress::model {
 
 // VertexElementType codes as stored in Ogre files (ogre-mesh-format.md 4.2).
 enum VertexType : std::uint16_t {
-  kFloat1 = 0, kFloat2 = 1, kFloat3 = 2, kFloat4 = 3,
+  kFloat1 = 0,
+  kFloat2 = 1,
+  kFloat3 = 2,
+  kFloat4 = 3,
   kColour = 4,  // legacy packed colour, byte order ambiguous; decoded as ABGR (bytes R,G,B,A)
-  kShort1 = 5, kShort2 = 6, kShort3 = 7, kShort4 = 8,
+  kShort1 = 5,
+  kShort2 = 6,
+  kShort3 = 7,
+  kShort4 = 8,
   kUByte4 = 9,
   kColourArgb = 10,  // packed u32 0xAARRGGBB
   kColourAbgr = 11,  // packed u32 0xAABBGGRR
-  kDouble1 = 12, kDouble2 = 13, kDouble3 = 14, kDouble4 = 15,
-  kUShort1 = 16, kUShort2 = 17, kUShort3 = 18, kUShort4 = 19,
-  kInt1 = 20, kInt2 = 21, kInt3 = 22, kInt4 = 23,
-  kUInt1 = 24, kUInt2 = 25, kUInt3 = 26, kUInt4 = 27,
-  kByte4 = 28, kByte4Norm = 29, kUByte4Norm = 30,
-  kShort2Norm = 31, kShort4Norm = 32, kUShort2Norm = 33, kUShort4Norm = 34,
+  kDouble1 = 12,
+  kDouble2 = 13,
+  kDouble3 = 14,
+  kDouble4 = 15,
+  kUShort1 = 16,
+  kUShort2 = 17,
+  kUShort3 = 18,
+  kUShort4 = 19,
+  kInt1 = 20,
+  kInt2 = 21,
+  kInt3 = 22,
+  kInt4 = 23,
+  kUInt1 = 24,
+  kUInt2 = 25,
+  kUInt3 = 26,
+  kUInt4 = 27,
+  kByte4 = 28,
+  kByte4Norm = 29,
+  kUByte4Norm = 30,
+  kShort2Norm = 31,
+  kShort4Norm = 32,
+  kUShort2Norm = 33,
+  kUShort4Norm = 34,
   kInt1010102Norm = 35,
-  kHalf1 = 36, kHalf2 = 37, kHalf3 = 38, kHalf4 = 39,
+  kHalf1 = 36,
+  kHalf2 = 37,
+  kHalf3 = 38,
+  kHalf4 = 39,
 };
 inline constexpr std::uint16_t kMaxVertexType = 39;
 
 // VertexElementSemantic codes (4.1).
 enum VertexSemantic : std::uint16_t {
-  kPosition = 1, kBlendWeights = 2, kBlendIndices = 3, kNormal = 4, kDiffuse = 5,
-  kSpecular = 6, kTexCoord = 7, kBinormal = 8, kTangent = 9,
+  kPosition = 1,
+  kBlendWeights = 2,
+  kBlendIndices = 3,
+  kNormal = 4,
+  kDiffuse = 5,
+  kSpecular = 6,
+  kTexCoord = 7,
+  kBinormal = 8,
+  kTangent = 9,
 };
 inline constexpr std::uint16_t kMaxVertexSemantic = 9;
 
 // Static facts about one type code.
 struct VertexTypeInfo {
-  std::string_view name;            // Ogre's name without VET_, e.g. "FLOAT3", "HALF3"
-  std::uint8_t size = 0;            // bytes of one element; 0 for an unknown code
-  std::uint8_t components = 0;      // decoded components (a packed colour counts 4: r,g,b,a)
-  std::uint8_t swap_unit = 0;       // byte-swap unit in big-endian files: 0 none, 2, 4 or 8
+  std::string_view name;        // Ogre's name without VET_, e.g. "FLOAT3", "HALF3"
+  std::uint8_t size = 0;        // bytes of one element; 0 for an unknown code
+  std::uint8_t components = 0;  // decoded components (a packed colour counts 4: r,g,b,a)
+  std::uint8_t swap_unit = 0;   // byte-swap unit in big-endian files: 0 none, 2, 4 or 8
   // First Ogre release knowing it, 0 for "always": 1.x as 1000 + 10 * minor + patch (1090 = 1.9,
   // 1107 = 1.10.7), later as 100 * major + minor (1304 = 13.4), so newer is larger.
   std::uint16_t first_ogre = 0;

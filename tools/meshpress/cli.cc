@@ -12,12 +12,17 @@ namespace meshpress::cli {
 int Fail(const Status& status, bool reading) {
   std::fprintf(stderr, "meshpress: error: %s\n", status.ToString().c_str());
   switch (status.code()) {
-    case ErrorCode::kOk: return kExitOk;
-    case ErrorCode::kInvalidInput: return kExitInput;
-    case ErrorCode::kIoError: return reading ? kExitInput : kExitOutput;
-    case ErrorCode::kStrict: return kExitStrict;
+    case ErrorCode::kOk:
+      return kExitOk;
+    case ErrorCode::kInvalidInput:
+      return kExitInput;
+    case ErrorCode::kIoError:
+      return reading ? kExitInput : kExitOutput;
+    case ErrorCode::kStrict:
+      return kExitStrict;
     case ErrorCode::kUnsupported:
-    case ErrorCode::kProcessing: return kExitProcessing;
+    case ErrorCode::kProcessing:
+      return kExitProcessing;
   }
   return kExitProcessing;
 }
@@ -48,8 +53,9 @@ Status SaveAsset(const model::Asset& asset, const std::string& path,
     return {ErrorCode::kUnsupported, "cannot write '" + path + "': unknown output extension"};
   ASSIGN_OR_RETURN(std::vector<std::uint8_t> bytes, format->write(asset, options, diag));
   if (strict && diag.HasLoss())
-    return {ErrorCode::kStrict, "refused under --strict: the output would lose what the "
-                                "warnings name; nothing written"};
+    return {ErrorCode::kStrict,
+            "refused under --strict: the output would lose what the "
+            "warnings name; nothing written"};
   return WriteFileAtomic(path, bytes);
 }
 

@@ -19,8 +19,7 @@ void AddConvertCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--format-version", args->version,
                   "Output format version (Ogre .mesh: 1.100, 1.8, 1.7, 1.4, 1.0); default: "
                   "the input's")
-      ->check(CLI::IsMember({"1.100", "1.10", "1.8", "1.7", "1.41", "1.4", "1.40", "1.0",
-                             "1.30"}));
+      ->check(CLI::IsMember({"1.100", "1.10", "1.8", "1.7", "1.41", "1.4", "1.40", "1.0", "1.30"}));
   cmd->add_option("--endian", args->endian, "Output byte order; default: the input's")
       ->check(CLI::IsMember({"little", "big"}));
   cmd->add_flag("--strict", args->strict,

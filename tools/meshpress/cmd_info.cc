@@ -108,8 +108,8 @@ void PrintText(const std::string& path, const model::Asset& a) {
   for (std::size_t i = 0; i < a.submeshes.size(); ++i) {
     const model::SubMesh& sm = a.submeshes[i];
     const model::VertexData* g = a.GeometryOf(sm);
-    std::printf("  submesh %zu '%s': %s, %llu triangles, %u vertices%s%s\n", i,
-                sm.material.c_str(), model::OperationName(sm.operation_or_default()).c_str(),
+    std::printf("  submesh %zu '%s': %s, %llu triangles, %u vertices%s%s\n", i, sm.material.c_str(),
+                model::OperationName(sm.operation_or_default()).c_str(),
                 static_cast<unsigned long long>(model::TriangleCount(sm, a)),
                 g ? g->vertex_count : 0, sm.use_shared_vertices ? " (shared)" : "",
                 sm.geometry ? (" [" + Declaration(*sm.geometry) + "]").c_str() : "");

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The whole test suite, as CI runs it (.ci/run calls this): installs the dependencies, builds
+# with -Werror, runs the tests, runs them again under ASan+UBSan, runs every libFuzzer target
+# for 60 s, and checks the formatting.
+#   tools/check.sh            everything
+#   tools/check.sh --quick    dependencies, plain build and tests only
+set -euo pipefail
+cd "$(dirname "$0")/.."
+quick=0
+[[ "${1:-}" == "--quick" ]] && quick=1
+jobs=$(nproc)
+fuzz_seconds=${MESHPRESS_FUZZ_SECONDS:-60}
+
+step() { printf '\n==== %s (%s)\n' "$1" "$(date +%T)"; }
+
+step "dependencies"
+tools/install-deps.sh
+
+step "build (RelWithDebInfo, -Werror)"
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMESHPRESS_WERROR=ON >/dev/null
+cmake --build build -j "$jobs"
+
+step "tests"
+ctest --test-dir build --output-on-failure -j "$jobs"
+((quick)) && exit 0
+
+step "format"
+mapfile -t sources < <(git ls-files '*.cc' '*.h')
+clang-format --dry-run --Werror "${sources[@]}"
+
+step "build (ASan+UBSan)"
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+  -DMESHPRESS_WERROR=ON -DMESHPRESS_SANITIZE=ON >/dev/null
+cmake --build build-asan -j "$jobs"
+
+step "tests (ASan+UBSan)"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure -j "$jobs"
+
+step "fuzz (${fuzz_seconds} s per target)"
+CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DMESHPRESS_FUZZ=ON -DMESHPRESS_TESTS=OFF -DMESHPRESS_WERROR=ON >/dev/null
+cmake --build build-fuzz -j "$jobs"
+run_fuzzer() {  # name seed-folder
+  local work
+  work=$(mktemp -d)
+  if ! build-fuzz/tools/fuzz/"$1" -max_total_time="$fuzz_seconds" -max_len=262144 \
+      -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -artifact_prefix="$work/" \
+      "$work" "$2" >"$work/log" 2>&1; then
+    tail -50 "$work/log"
+    echo "fuzzer $1 failed; crashing inputs:"; ls "$work"/crash-* "$work"/timeout-* 2>/dev/null || true
+    return 1
+  fi
+  grep -E "^(Done|stat::number_of_executed_units)" "$work/log" | sed "s/^/$1: /"
+  rm -rf "$work"
+}
+run_fuzzer fuzz_ogre_binary ../shared/corpus/ogre
+
+step "all checks passed"

@@ -1,0 +1,9 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# libFuzzer targets (configure with CXX=clang++ -DMESHPRESS_FUZZ=ON). Run by tools/check.sh.
+function(meshpress_fuzzer name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE meshpress::formats meshpress::core meshpress_warnings)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+meshpress_fuzzer(fuzz_ogre_binary fuzz_ogre_binary.cc)
