@@ -618,6 +618,19 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset, const WriteOp
     }
     if (version == nullptr) version = &LatestVersion();
   }
+  // What other formats carry and an Ogre mesh has no place for.
+  if (!asset.materials.empty())
+    diag.Warn("materials", std::to_string(asset.materials.size()) +
+                               " material definitions not stored: Ogre meshes only name their "
+                               "materials (write a .material script)");
+  bool smoothing = false, flags = false;
+  for (const model::SubMesh& sm : asset.submeshes) {
+    smoothing = smoothing || !sm.smoothing_groups.empty();
+    flags = flags || !sm.face_flags.empty();
+  }
+  if (smoothing)
+    diag.Warn("smoothing_groups", "smoothing groups not stored (the normals they made are)");
+  if (flags) diag.Warn("face_flags", "3DS face flags (edge visibility) not stored");
   Writer writer(asset, *version, options.byte_order.value_or(asset.source.byte_order), diag);
   return writer.Run();
 }

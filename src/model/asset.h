@@ -3,6 +3,7 @@
 // writing it back changes nothing. See ../shared/docs/architecture.md, "The model".
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -97,6 +98,10 @@ struct SubMesh {
   // Ids of the chunks after the geometry in file order (0x4010, 0x4100, 0x4200), so that
   // interleaving is kept; empty means Ogre's order (aliases, operation, assignments).
   std::vector<std::uint16_t> child_order;
+  // Per-triangle data of .3ds files (empty for other sources): smoothing group masks and
+  // face flags (edge visibility bits), kept for the 3DS writer and the merger.
+  std::vector<std::uint32_t> smoothing_groups;
+  std::vector<std::uint16_t> face_flags;
   bool operator==(const SubMesh&) const = default;
 
   std::uint16_t operation_or_default() const { return operation.value_or(kTriangleList); }
@@ -260,6 +265,17 @@ struct OpaqueChunk {
   bool operator==(const OpaqueChunk&) const = default;
 };
 
+// A material definition carried inside the file (.3ds, glTF). Ogre meshes only name their
+// materials (they live in .material scripts), so for them this list is empty.
+struct Material {
+  std::string name;
+  std::optional<std::array<Float32, 3>> ambient;  // linear 0..1 RGB
+  std::optional<std::array<Float32, 3>> diffuse;
+  std::optional<std::array<Float32, 3>> specular;
+  std::optional<std::string> texture;  // diffuse texture file name
+  bool operator==(const Material&) const = default;
+};
+
 // --- the asset ------------------------------------------------------------------------------
 
 // Where the asset came from; writers use it to keep the source's details when the target is
@@ -287,6 +303,7 @@ struct Asset {
   std::vector<Extremes> extremes;
   std::vector<OpaqueChunk> opaque_chunks;    // unknown chunks inside M_MESH, in order
   std::vector<std::uint8_t> trailing_bytes;  // bytes after M_MESH at top level, as stored
+  std::vector<Material> materials;           // definitions carried by the file (not Ogre)
   // Chunk ids of M_MESH's children in file order, with repeats (0x4000 per submesh...), and
   // the id of each opaque chunk where it stood. Empty means Ogre's writing order.
   std::vector<std::uint16_t> child_order;
