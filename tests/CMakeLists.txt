@@ -23,3 +23,4 @@ meshpress_test(ogre_binary_tests ogre_binary_corpus_test.cc ogre_binary_robustne
 add_dependencies(ogre_binary_tests meshpress)
 meshpress_test(cli_tests cli_test.cc)
 add_dependencies(cli_tests meshpress)
+meshpress_test(ogre_tools_tests ogre_tools_test.cc)

@@ -4,6 +4,7 @@
 // allocation (these tests also run under ASan+UBSan).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "base/byte_io.h"
@@ -183,6 +184,27 @@ TEST(OgreBinaryRobustness, CountsBeyondTheBytesLeftAreRejectedBeforeAllocating) 
       << a.status().ToString();
   EXPECT_NE(a.status().location().find("M_GEOMETRY_VERTEX_BUFFER_DATA"), std::string::npos)
       << a.status().ToString();
+}
+
+// Found by fuzz_ogre_binary: a second vertex declaration inside one M_GEOMETRY was read but
+// could not be written back in its place.
+TEST(OgreBinaryRobustness, SecondVertexDeclarationIsRejected) {
+  Diagnostics diag;
+  model::Asset tiny = ob::Read(TinyMesh(), diag).value();
+  ob::WriteOptions old;
+  old.version = "[MeshSerializer_v1.40]";  // lengths are not checked: only the content counts
+  std::vector<std::uint8_t> bytes = ob::Write(tiny, old, diag).value();
+  std::vector<ob::ChunkSpan> map;
+  ob::ReadOptions o;
+  o.chunk_map = &map;
+  ASSERT_TRUE(ob::Read(bytes, diag, o).ok());
+  auto op = std::find_if(map.begin(), map.end(),
+                         [](const ob::ChunkSpan& c) { return c.id == ob::M_SUBMESH_OPERATION; });
+  ASSERT_NE(op, map.end());
+  const std::uint8_t empty_declaration[] = {0x00, 0x51, 6, 0, 0, 0};
+  bytes.insert(bytes.begin() + static_cast<long>(op->offset), std::begin(empty_declaration),
+               std::end(empty_declaration));
+  ExpectCleanError(bytes, "second declaration");
 }
 
 TEST(OgreBinaryRobustness, IgnoreLengthsAcceptsWhatOgreAccepts) {

@@ -437,6 +437,8 @@ Status Reader::ReadGeometry(const ChunkHeader& h, VertexData& vd, const std::str
     ChunkHeader c;
     while (PeekHeader(c)) {
       if (c.id == M_GEOMETRY_VERTEX_DECLARATION) {
+        if (std::count(order.begin(), order.end(), M_GEOMETRY_VERTEX_DECLARATION) > 0)
+          return Error("second M_GEOMETRY_VERTEX_DECLARATION in one M_GEOMETRY");
         RETURN_IF_ERROR(ReadDeclaration(c, vd));
       } else if (c.id == M_GEOMETRY_VERTEX_BUFFER) {
         RETURN_IF_ERROR(ReadVertexBuffer(c, vd));
