@@ -6,7 +6,13 @@ add_library(meshpress_formats
   ogre_binary/reader.cc
   ogre_binary/writer.cc
   ogre_binary/versions.cc
+  ogre_xml/reader.cc
+  ogre_xml/text.cc
+  ogre_xml/writer.cc
 )
 add_library(meshpress::formats ALIAS meshpress_formats)
 target_include_directories(meshpress_formats PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(meshpress_formats PUBLIC meshpress::core PRIVATE meshpress_warnings)
+find_package(tinyxml2 REQUIRED)
+find_package(FastFloat REQUIRED)
+target_link_libraries(meshpress_formats PUBLIC meshpress::core
+  PRIVATE meshpress_warnings tinyxml2::tinyxml2 FastFloat::fast_float)

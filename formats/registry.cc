@@ -7,6 +7,7 @@
 
 #include "formats/ogre_binary/ogre_binary.h"
 #include "formats/ogre_binary/versions.h"
+#include "formats/ogre_xml/ogre_xml.h"
 
 namespace meshpress::formats {
 namespace {
@@ -32,9 +33,23 @@ Result<std::vector<std::uint8_t>> WriteOgreBinary(const model::Asset& asset,
   return ogre_binary::Write(asset, o, diag);
 }
 
+Result<model::Asset> ReadOgreXml(std::span<const std::uint8_t> bytes, Diagnostics& diag,
+                                 const ReadOptions&) {
+  return ogre_xml::Read(bytes, diag);
+}
+
+Result<std::vector<std::uint8_t>> WriteOgreXml(const model::Asset& asset,
+                                               const WriteOptions& options, Diagnostics& diag) {
+  if (!options.version.empty() || options.byte_order)
+    return Status(ErrorCode::kUnsupported,
+                  "--format-version and --endian apply to binary .mesh output, not XML");
+  return ogre_xml::Write(asset, diag);
+}
+
 const std::vector<Format>& Registry() {
   static const std::vector<Format> kFormats = {
       {"ogre-mesh", {".mesh"}, &ogre_binary::Probe, &ReadOgreBinary, &WriteOgreBinary},
+      {"ogre-xml", {".mesh.xml", ".xml"}, &ogre_xml::Probe, &ReadOgreXml, &WriteOgreXml},
   };
   return kFormats;
 }

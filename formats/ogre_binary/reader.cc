@@ -64,7 +64,7 @@ class Reader {
   // Fails unless `count` records of `record_size` bytes fit in what is left of the file.
   Status NeedRecords(const char* what, std::uint64_t count, std::uint64_t record_size) const {
     std::uint64_t need = count * record_size;
-    if (need / (record_size ? record_size : 1) != count || need > in_.remaining())
+    if ((record_size != 0 && need / record_size != count) || need > in_.remaining())
       return Error(std::string(what) + " count " + std::to_string(count) + " needs " +
                    std::to_string(need) + " bytes, only " + std::to_string(in_.remaining()) +
                    " left");

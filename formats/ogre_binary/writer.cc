@@ -609,7 +609,8 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset, const WriteOp
     if (version == nullptr)
       return Status(ErrorCode::kUnsupported, "unknown mesh version '" + options.version + "'");
   } else {
-    if (asset.source.format == "ogre-mesh") version = FindVersionByHeader(asset.source.version);
+    // The version a .mesh (or our XML of one) came from, whatever format it went through.
+    version = FindVersionByHeader(asset.source.version);
     if (version != nullptr && !version->writable) {
       diag.Warn("version", "the input's " + std::string(version->header) +
                                " cannot be written; writing " +

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Ogre XML (.mesh.xml) plug-in: Ogre's dialect both ways, plus meshpress extras in the
+// namespace kNamespace that Ogre's tools ignore, so that binary -> XML -> binary is exact.
+// The extras are documented in FORMAT.md beside this file.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "base/diagnostics.h"
+#include "base/status.h"
+#include "model/asset.h"
+
+namespace meshpress::formats::ogre_xml {
+
+inline constexpr std::string_view kNamespace = "urn:meshpress:ogre-xml:1";
+
+// Parses a .mesh.xml document. Errors (kInvalidInput) carry "line N". XML written by Ogre or
+// an exporter becomes the Asset OgreXMLConverter would build (see FORMAT.md, "Reading Ogre's
+// dialect"); XML written by us becomes exactly the Asset it was written from.
+Result<model::Asset> Read(std::span<const std::uint8_t> bytes, Diagnostics& diag);
+
+// Writes `asset` as XML: Ogre's elements and attributes for everything Ogre's dialect can
+// say, namespaced extras for the rest. Floats use the shortest text that reads back to the
+// same bits.
+Result<std::vector<std::uint8_t>> Write(const model::Asset& asset, Diagnostics& diag);
+
+// 100 for an XML document whose root element is <mesh>, 0 otherwise.
+int Probe(std::span<const std::uint8_t> head);
+
+}  // namespace meshpress::formats::ogre_xml
