@@ -48,39 +48,23 @@ bool ParseReal(std::string_view s, T& v) {
 
 }  // namespace
 
-void AppendFloat(std::string& out, float v) {
-  char buf[32];
-  if (!std::isfinite(v)) {
-    int n = std::snprintf(buf, sizeof buf, "bits:%08x", std::bit_cast<std::uint32_t>(v));
-    out.append(buf, static_cast<std::size_t>(n));
-    return;
-  }
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
+std::size_t FormatFloat(char* buf, float v) {
+  if (!std::isfinite(v))
+    return static_cast<std::size_t>(
+        std::snprintf(buf, 32, "bits:%08x", std::bit_cast<std::uint32_t>(v)));
+  return static_cast<std::size_t>(std::to_chars(buf, buf + 32, v).ptr - buf);
 }
 
-void AppendDouble(std::string& out, double v) {
-  char buf[40];
-  if (!std::isfinite(v)) {
-    int n = std::snprintf(buf, sizeof buf, "bits:%016llx",
-                          static_cast<unsigned long long>(std::bit_cast<std::uint64_t>(v)));
-    out.append(buf, static_cast<std::size_t>(n));
-    return;
-  }
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
+std::size_t FormatDouble(char* buf, double v) {
+  if (!std::isfinite(v))
+    return static_cast<std::size_t>(
+        std::snprintf(buf, 32, "bits:%016llx",
+                      static_cast<unsigned long long>(std::bit_cast<std::uint64_t>(v))));
+  return static_cast<std::size_t>(std::to_chars(buf, buf + 32, v).ptr - buf);
 }
 
-void AppendUInt(std::string& out, std::uint64_t v) {
-  char buf[24];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
-}
-
-void AppendInt(std::string& out, std::int64_t v) {
-  char buf[24];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
+std::size_t FormatUInt(char* buf, std::uint64_t v) {
+  return static_cast<std::size_t>(std::to_chars(buf, buf + 24, v).ptr - buf);
 }
 
 bool ParseFloat(std::string_view s, float& v) { return ParseReal(s, v); }

@@ -9,12 +9,29 @@
 
 namespace meshpress::formats::ogre_xml {
 
-// Appends the shortest decimal text that parses back to `v`; non-finite values as
-// "bits:XXXXXXXX" (hex of the bit pattern).
-void AppendFloat(std::string& out, float v);
-void AppendDouble(std::string& out, double v);
-void AppendUInt(std::string& out, std::uint64_t v);
-void AppendInt(std::string& out, std::int64_t v);
+// Write into `buf` (at least 32 bytes) and return the length: the shortest decimal text that
+// parses back to `v`; non-finite values as "bits:XXXXXXXX" (hex of the bit pattern).
+std::size_t FormatFloat(char* buf, float v);
+std::size_t FormatDouble(char* buf, double v);
+std::size_t FormatUInt(char* buf, std::uint64_t v);
+
+// The same, appended to anything with append(const char*, const char*): std::string or the
+// writer's byte buffer.
+template <typename Out>
+void AppendFloat(Out& out, float v) {
+  char buf[40];
+  out.append(buf, buf + FormatFloat(buf, v));
+}
+template <typename Out>
+void AppendDouble(Out& out, double v) {
+  char buf[40];
+  out.append(buf, buf + FormatDouble(buf, v));
+}
+template <typename Out>
+void AppendUInt(Out& out, std::uint64_t v) {
+  char buf[24];
+  out.append(buf, buf + FormatUInt(buf, v));
+}
 
 // Parse the whole of `s` (leading/trailing blanks allowed). Plain "nan"/"inf" are refused: a
 // non-finite value is accepted only in the "bits:" form.

@@ -152,9 +152,29 @@ void AppendColourComponent(std::string& out, int b) {
   out += s;  // unreachable for 0..255; keeps the value exact for our reader anyway
 }
 
+// The output text, built straight into the bytes that are returned (no final copy).
+class TextOut {
+ public:
+  void reserve(std::size_t n) { bytes_.reserve(n); }
+  void append(const char* b, const char* e) { bytes_.insert(bytes_.end(), b, e); }
+  void append(std::size_t n, char c) { bytes_.insert(bytes_.end(), n, static_cast<std::uint8_t>(c)); }
+  TextOut& operator+=(char c) {
+    bytes_.push_back(static_cast<std::uint8_t>(c));
+    return *this;
+  }
+  TextOut& operator+=(std::string_view s) {
+    append(s.data(), s.data() + s.size());
+    return *this;
+  }
+  std::vector<std::uint8_t> Take() { return std::move(bytes_); }
+
+ private:
+  std::vector<std::uint8_t> bytes_;
+};
+
 class XmlWriter {
  public:
-  explicit XmlWriter(const model::Asset& a, Diagnostics& diag) : a_(a), diag_(diag) {}
+  explicit XmlWriter(const model::Asset& a) : a_(a) {}
   Result<std::vector<std::uint8_t>> Run();
 
  private:
@@ -245,8 +265,7 @@ class XmlWriter {
   void WriteExtras();
 
   const model::Asset& a_;
-  Diagnostics& diag_;
-  std::string out_;
+  TextOut out_;
   std::size_t depth_ = 0;
 };
 
@@ -385,7 +404,7 @@ Result<std::vector<std::uint8_t>> XmlWriter::Run() {
   WriteExtras();
   --depth_;
   out_ += "\n</mesh>\n";
-  return std::vector<std::uint8_t>(out_.begin(), out_.end());
+  return out_.Take();
 }
 
 void XmlWriter::WriteExtras() {
@@ -532,7 +551,7 @@ void XmlWriter::WriteComponents(const VertexElement& e, const std::uint8_t* byte
                                 bool ogre_named) {
   const model::VertexTypeInfo& info = model::TypeInfo(e.type);
   std::array<double, 4> v = model::DecodeElement(e.type, bytes);
-  auto number = [&](std::string& s, double x) {
+  auto number = [&](auto& s, double x) {
     if (IsFloatText(e.type)) {
       AppendFloat(s, static_cast<float>(x));
     } else {
@@ -953,8 +972,8 @@ void XmlWriter::WriteAnimations(const std::vector<model::Animation>& anims) {
 
 }  // namespace
 
-Result<std::vector<std::uint8_t>> Write(const model::Asset& asset, Diagnostics& diag) {
-  XmlWriter w(asset, diag);
+Result<std::vector<std::uint8_t>> Write(const model::Asset& asset, Diagnostics& /*diag*/) {
+  XmlWriter w(asset);
   return w.Run();
 }
 

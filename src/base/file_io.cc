@@ -3,6 +3,7 @@
 #include "base/file_io.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -47,6 +48,45 @@ Result<std::vector<std::uint8_t>> ReadFile(const std::string& path) {
   bytes.resize(done);
   ::close(fd);
   return bytes;
+}
+
+Result<FileBytes> FileBytes::Open(const std::string& path) {
+  FileBytes f;
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return IoError("cannot open", path);
+  struct stat st{};
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+    void* p = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+    if (p != MAP_FAILED) {
+      ::close(fd);
+      f.data_ = static_cast<const std::uint8_t*>(p);
+      f.size_ = static_cast<std::size_t>(st.st_size);
+      f.mapped_ = true;
+      return f;
+    }
+  }
+  ::close(fd);
+  ASSIGN_OR_RETURN(f.copy_, ReadFile(path));
+  f.data_ = f.copy_.data();
+  f.size_ = f.copy_.size();
+  return f;
+}
+
+FileBytes& FileBytes::operator=(FileBytes&& other) noexcept {
+  if (this == &other) return *this;
+  if (mapped_) ::munmap(const_cast<std::uint8_t*>(data_), size_);
+  mapped_ = other.mapped_;
+  size_ = other.size_;
+  copy_ = std::move(other.copy_);
+  data_ = mapped_ ? other.data_ : copy_.data();
+  other.mapped_ = false;
+  other.data_ = nullptr;
+  other.size_ = 0;
+  return *this;
+}
+
+FileBytes::~FileBytes() {
+  if (mapped_) ::munmap(const_cast<std::uint8_t*>(data_), size_);
 }
 
 Status WriteFileAtomic(const std::string& path, std::span<const std::uint8_t> bytes) {

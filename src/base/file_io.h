@@ -14,6 +14,26 @@ namespace meshpress {
 // Reads a whole file. Errors have code kIoError.
 Result<std::vector<std::uint8_t>> ReadFile(const std::string& path);
 
+// A whole file, mapped read-only (no copy into fresh memory: that costs page faults), or
+// read into memory when it cannot be mapped. Move-only.
+class FileBytes {
+ public:
+  static Result<FileBytes> Open(const std::string& path);
+  FileBytes(FileBytes&& other) noexcept { *this = std::move(other); }
+  FileBytes& operator=(FileBytes&& other) noexcept;
+  FileBytes(const FileBytes&) = delete;
+  FileBytes& operator=(const FileBytes&) = delete;
+  ~FileBytes();
+  std::span<const std::uint8_t> bytes() const { return {data_, size_}; }
+
+ private:
+  FileBytes() = default;
+  const std::uint8_t* data_ = nullptr;
+  std::size_t size_ = 0;
+  bool mapped_ = false;
+  std::vector<std::uint8_t> copy_;
+};
+
 // Writes `bytes` to `path` so that `path` either keeps its old content or gets all the new
 // bytes: the data go to a temporary file beside it, which is then renamed over `path`
 // (no fsync: this protects against our own failures, not against a power cut).

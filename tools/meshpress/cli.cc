@@ -35,10 +35,10 @@ void PrintWarnings(const Diagnostics& diag) {
 
 Result<model::Asset> LoadAsset(const std::string& path, Diagnostics& diag,
                                const InputOptions& options) {
-  ASSIGN_OR_RETURN(std::vector<std::uint8_t> bytes, ReadFile(path));
+  ASSIGN_OR_RETURN(FileBytes file, FileBytes::Open(path));
   formats::ReadOptions ro;
   ro.ignore_lengths = options.ignore_lengths;
-  Result<model::Asset> asset = formats::ReadAsset(path, bytes, diag, ro);
+  Result<model::Asset> asset = formats::ReadAsset(path, file.bytes(), diag, ro);
   if (!asset.ok()) {
     const Status& s = asset.status();
     return Status(s.code(), s.message(), path + (s.location().empty() ? "" : ", " + s.location()));
