@@ -12,3 +12,5 @@ target_link_libraries(meshpress PRIVATE meshpress::formats meshpress::core meshp
 if(MESHPRESS_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+add_subdirectory(bench)

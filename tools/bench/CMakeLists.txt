@@ -1,0 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Benchmark helpers (run by the scripts beside them, never by the tests).
+find_package(tinyxml2 REQUIRED)
+add_executable(xml_parse_only xml_parse_only.cc)
+target_link_libraries(xml_parse_only PRIVATE meshpress::core tinyxml2::tinyxml2 meshpress_warnings)
