@@ -19,7 +19,8 @@ function(meshpress_test name)
 endfunction()
 
 meshpress_test(unit_tests vertex_format_test.cc)
-meshpress_test(ogre_binary_tests ogre_binary_corpus_test.cc ogre_binary_robustness_test.cc)
+meshpress_test(ogre_binary_tests ogre_binary_corpus_test.cc ogre_binary_robustness_test.cc
+  ogre_binary_legacy_test.cc)
 add_dependencies(ogre_binary_tests meshpress)
 meshpress_test(cli_tests cli_test.cc)
 add_dependencies(cli_tests meshpress)

@@ -2,6 +2,8 @@
 // The Ogre XML plug-in: binary -> XML -> binary is exact on every corpus file; Ogre's
 // converter reads our XML; our reader reads Ogre's XML as Ogre does; bad XML gives an error
 // with the line.
+#include "formats/ogre_xml/ogre_xml.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +13,6 @@
 
 #include "asset_testing.h"
 #include "formats/ogre_binary/ogre_binary.h"
-#include "formats/ogre_xml/ogre_xml.h"
 #include "model/vertex_format.h"
 #include "test_util.h"
 
@@ -45,8 +46,8 @@ bool OgreCanRead(const fs::path& p) {
 // Ogre 1.12's XML import fails on these (ogre-tools.md: material BaseWhite already exists, or
 // one material name used twice in the file).
 bool OgreCanImportXml(const fs::path& p) {
-  static const char* const kFails[] = {"models_column.mesh", "models_cornell.mesh",
-                                       "models_cube.mesh",   "models_sphere.mesh",
+  static const char* const kFails[] = {"models_column.mesh",    "models_cornell.mesh",
+                                       "models_cube.mesh",      "models_sphere.mesh",
                                        "models_uv_sphere.mesh", "models_ninja.mesh"};
   for (const char* f : kFails)
     if (p.filename() == f) return false;
@@ -55,9 +56,9 @@ bool OgreCanImportXml(const fs::path& p) {
 
 testing::CommandResult Converter(const fs::path& in, const fs::path& out,
                                  const testing::TempDir& dir) {
-  return testing::Run({"OgreXMLConverter", "-q", "-log", (dir / "log").string(), in.string(),
-                       out.string()},
-                      dir.path());
+  return testing::Run(
+      {"OgreXMLConverter", "-q", "-log", (dir / "log").string(), in.string(), out.string()},
+      dir.path());
 }
 
 class XmlCorpus : public ::testing::TestWithParam<fs::path> {};
@@ -99,7 +100,8 @@ std::string OgreComparable(std::string xml, bool drop_pose_normals) {
     if (l.find("<vertexbuffer ") != std::string::npos) {
       std::vector<std::string> attrs;
       std::regex attr(R"re(\w+="[^"]*")re");
-      for (auto it = std::sregex_iterator(l.begin(), l.end(), attr); it != std::sregex_iterator(); ++it)
+      for (auto it = std::sregex_iterator(l.begin(), l.end(), attr); it != std::sregex_iterator();
+           ++it)
         attrs.push_back(it->str());
       std::sort(attrs.begin(), attrs.end());
       l = "<vertexbuffer";
@@ -175,7 +177,8 @@ std::string Name(const ::testing::TestParamInfo<fs::path>& info) {
   return s;
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, XmlCorpus, ::testing::ValuesIn(testing::CorpusFiles("ogre")), Name);
+INSTANTIATE_TEST_SUITE_P(Corpus, XmlCorpus, ::testing::ValuesIn(testing::CorpusFiles("ogre")),
+                         Name);
 
 // --- reading what exporters write -------------------------------------------------------------
 
@@ -247,7 +250,8 @@ TEST(XmlExporters, ReadsDefaultsNotationsCommentsAndCrlf) {
   const std::uint8_t* c1 = g.ElementBytes(g.elements[2], 1);
   EXPECT_EQ(c1[3], 128);  // 0.5 * 255 rounded
   const std::uint8_t* c2 = g.ElementBytes(g.elements[2], 2);
-  EXPECT_EQ(c2[0], 3) << "0.0117647 is 3/255 written with 6 digits: rounding, not Ogre's truncation";
+  EXPECT_EQ(c2[0], 3)
+      << "0.0117647 is 3/255 written with 6 digits: rounding, not Ogre's truncation";
   const model::SubMesh& strip = a->submeshes[1];
   EXPECT_TRUE(strip.use_shared_vertices);
   EXPECT_EQ(strip.operation, model::kTriangleStrip);
@@ -287,15 +291,18 @@ TEST(XmlErrors, WrongInputGivesTheLine) {
        LineOf(good, R"(x="1" y="1" z="0")")},
       {"infinite attribute", Replace(good, R"(u="1" v="1")", R"(u="inf" v="1")"),
        LineOf(good, R"(u="1" v="1")")},
-      {"index beyond the vertices", Replace(good, R"(v1="0" v2="2" v3="3")", R"(v1="0" v2="2" v3="4")"),
+      {"index beyond the vertices",
+       Replace(good, R"(v1="0" v2="2" v3="3")", R"(v1="0" v2="2" v3="4")"),
        LineOf(good, "<faces>")},
-      {"vertex count disagrees", Replace(good, R"(<geometry vertexcount="4">)", R"(<geometry vertexcount="5">)"),
+      {"vertex count disagrees",
+       Replace(good, R"(<geometry vertexcount="4">)", R"(<geometry vertexcount="5">)"),
        LineOf(good, "<vertexbuffer colours")},
       {"face count disagrees", Replace(good, R"(<faces count="2">)", R"(<faces count="3">)"),
        LineOf(good, R"(<faces count="2">)")},
       {"unknown operation", Replace(good, "triangle_strip", "triangle_soup"),
        LineOf(good, "triangle_strip")},
-      {"missing texcoord component", Replace(good, R"(<texcoord u="1" v="1"/>)", R"(<texcoord u="1"/>)"),
+      {"missing texcoord component",
+       Replace(good, R"(<texcoord u="1" v="1"/>)", R"(<texcoord u="1"/>)"),
        LineOf(good, R"(<texcoord u="1" v="1"/>)")},
       {"not a mesh", "<?xml version=\"1.0\"?>\n<skeleton/>\n", 2},
       {"empty document", "", 0},
@@ -336,14 +343,17 @@ TEST(XmlErrors, CliExitsTwoAndLeavesNoOutput) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
   // An .xml file whose root is not <mesh> is refused by its content.
   testing::WriteBytes(dir / "other.xml", Bytes("<?xml version=\"1.0\"?><skeleton/>"));
-  EXPECT_EQ(testing::Run({testing::MeshpressBinary(), "info", (dir / "other.xml").string()}).exit_code, 2);
+  EXPECT_EQ(
+      testing::Run({testing::MeshpressBinary(), "info", (dir / "other.xml").string()}).exit_code,
+      2);
 }
 
 TEST(XmlNumbers, FloatsSurviveBitForBit) {
   // Values that 6 significant digits (Ogre's writer) would change, plus -0 and subnormals.
   model::Asset a = ReadBinary(testing::ReadBytes(testing::CorpusFile("ogre", "models_cube.mesh")));
   model::VertexData& g = *a.submeshes[0].geometry;
-  const float tricky[] = {0.1f, 1.0f / 3.0f, -0.0f, 1e-40f, 3.4028235e38f, 16777217.0f, 2.98023224e-08f};
+  const float tricky[] = {0.1f,          1.0f / 3.0f, -0.0f,          1e-40f,
+                          3.4028235e38f, 16777217.0f, 2.98023224e-08f};
   std::size_t k = 0;
   for (std::size_t i = 0; i + 4 <= g.buffers[0].data.size() && k < 7; i += 4 * 8, ++k)
     std::memcpy(g.buffers[0].data.data() + i, &tricky[k], 4);
