@@ -4,10 +4,13 @@ add_executable(meshpress
   meshpress/cli.cc
   meshpress/cmd_convert.cc
   meshpress/cmd_info.cc
+  meshpress/cmd_diff.cc
 )
 target_compile_definitions(meshpress PRIVATE MESHPRESS_VERSION="${PROJECT_VERSION}")
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 target_link_libraries(meshpress PRIVATE meshpress::formats meshpress::core meshpress_warnings
-  CLI11::CLI11)
+  CLI11::CLI11 PkgConfig::STB)
 
 if(MESHPRESS_FUZZ)
   add_subdirectory(fuzz)

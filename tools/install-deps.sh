@@ -9,7 +9,7 @@ packages=(
   # build
   build-essential cmake ninja-build pkg-config
   # libraries
-  libcli11-dev libtinyxml2-dev libfast-float-dev
+  libcli11-dev libtinyxml2-dev libfast-float-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   # fuzzing (libFuzzer) and sanitizers with clang
   clang libclang-rt-14-dev

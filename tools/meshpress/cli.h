@@ -47,5 +47,6 @@ Status SaveAsset(const model::Asset& asset, const std::string& path,
 
 void AddConvertCommand(CLI::App& app, int& exit_code);
 void AddInfoCommand(CLI::App& app, int& exit_code);
+void AddDiffCommand(CLI::App& app, int& exit_code);
 
 }  // namespace meshpress::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   int exit_code = cli::kExitOk;
   cli::AddConvertCommand(app, exit_code);
   cli::AddInfoCommand(app, exit_code);
+  cli::AddDiffCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
