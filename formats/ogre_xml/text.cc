@@ -57,9 +57,8 @@ std::size_t FormatFloat(char* buf, float v) {
 
 std::size_t FormatDouble(char* buf, double v) {
   if (!std::isfinite(v))
-    return static_cast<std::size_t>(
-        std::snprintf(buf, 32, "bits:%016llx",
-                      static_cast<unsigned long long>(std::bit_cast<std::uint64_t>(v))));
+    return static_cast<std::size_t>(std::snprintf(
+        buf, 32, "bits:%016llx", static_cast<unsigned long long>(std::bit_cast<std::uint64_t>(v))));
   return static_cast<std::size_t>(std::to_chars(buf, buf + 32, v).ptr - buf);
 }
 

@@ -157,7 +157,9 @@ class TextOut {
  public:
   void reserve(std::size_t n) { bytes_.reserve(n); }
   void append(const char* b, const char* e) { bytes_.insert(bytes_.end(), b, e); }
-  void append(std::size_t n, char c) { bytes_.insert(bytes_.end(), n, static_cast<std::uint8_t>(c)); }
+  void append(std::size_t n, char c) {
+    bytes_.insert(bytes_.end(), n, static_cast<std::uint8_t>(c));
+  }
   TextOut& operator+=(char c) {
     bytes_.push_back(static_cast<std::uint8_t>(c));
     return *this;
