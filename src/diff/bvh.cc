@@ -75,39 +75,55 @@ Bvh::Bvh(const std::vector<SurfaceTriangle>& triangles, std::vector<std::uint32_
     for (std::uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
   }
   if (order_.empty()) return;
-  centroid_.resize(triangles.size());
-  for (std::uint32_t i : order_) {
-    const SurfaceTriangle& t = triangles[i];
-    for (int k = 0; k < 3; ++k) centroid_[i][k] = (t.p[0][k] + t.p[1][k] + t.p[2][k]) / 3;
+  // Centroids beside the ids, so partitioning touches contiguous memory only.
+  std::vector<Item> items(order_.size());
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    const SurfaceTriangle& t = triangles[order_[i]];
+    items[i].tri = order_[i];
+    for (int k = 0; k < 3; ++k)
+      items[i].c[k] = static_cast<float>((t.p[0][k] + t.p[1][k] + t.p[2][k]) / 3);
   }
   nodes_.reserve(2 * order_.size() / kLeafSize + 2);
-  Build(0, static_cast<std::uint32_t>(order_.size()));
-  centroid_.clear();
-  centroid_.shrink_to_fit();
+  Build(items, 0, static_cast<std::uint32_t>(items.size()));
+  for (std::size_t i = 0; i < items.size(); ++i) order_[i] = items[i].tri;
 }
 
-std::uint32_t Bvh::Build(std::uint32_t begin, std::uint32_t end) {
+// Boxes are made bottom-up (leaves from their triangles, inner nodes from their children), so
+// every triangle is read once.
+std::uint32_t Bvh::Build(std::vector<Item>& items, std::uint32_t begin, std::uint32_t end) {
   std::uint32_t id = static_cast<std::uint32_t>(nodes_.size());
   nodes_.push_back({});
   Node n{{INFINITY, INFINITY, INFINITY}, {-INFINITY, -INFINITY, -INFINITY}, begin, end - begin};
-  for (std::uint32_t i = begin; i < end; ++i)
-    for (const Vec3& p : tris_[order_[i]].p)
-      for (int k = 0; k < 3; ++k) {
-        n.lo[k] = std::min(n.lo[k], p[k]);
-        n.hi[k] = std::max(n.hi[k], p[k]);
-      }
-  if (end - begin > kLeafSize) {
-    int axis = 0;
-    for (int k = 1; k < 3; ++k)
-      if (n.hi[k] - n.lo[k] > n.hi[axis] - n.lo[axis]) axis = k;
-    std::uint32_t mid = begin + (end - begin) / 2;
-    std::nth_element(
-        order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
-        [&](std::uint32_t x, std::uint32_t y) { return centroid_[x][axis] < centroid_[y][axis]; });
-    Build(begin, mid);
-    n.first = Build(mid, end);
-    n.count = 0;
+  if (end - begin <= kLeafSize) {
+    for (std::uint32_t i = begin; i < end; ++i)
+      for (const Vec3& p : tris_[items[i].tri].p)
+        for (int k = 0; k < 3; ++k) {
+          n.lo[k] = std::min(n.lo[k], p[k]);
+          n.hi[k] = std::max(n.hi[k], p[k]);
+        }
+    nodes_[id] = n;
+    return id;
   }
+  float clo[3] = {INFINITY, INFINITY, INFINITY}, chi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (std::uint32_t i = begin; i < end; ++i)
+    for (int k = 0; k < 3; ++k) {
+      clo[k] = std::min(clo[k], items[i].c[k]);
+      chi[k] = std::max(chi[k], items[i].c[k]);
+    }
+  int axis = 0;
+  for (int k = 1; k < 3; ++k)
+    if (chi[k] - clo[k] > chi[axis] - clo[axis]) axis = k;
+  std::uint32_t mid = begin + (end - begin) / 2;
+  std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
+                   [axis](const Item& x, const Item& y) { return x.c[axis] < y.c[axis]; });
+  std::uint32_t left = Build(items, begin, mid);
+  std::uint32_t right = Build(items, mid, end);
+  for (int k = 0; k < 3; ++k) {
+    n.lo[k] = std::min(nodes_[left].lo[k], nodes_[right].lo[k]);
+    n.hi[k] = std::max(nodes_[left].hi[k], nodes_[right].hi[k]);
+  }
+  n.first = right;
+  n.count = 0;
   nodes_[id] = n;
   return id;
 }
@@ -115,7 +131,7 @@ std::uint32_t Bvh::Build(std::uint32_t begin, std::uint32_t end) {
 double Bvh::BoxDist2(const Node& n, const Vec3& p) {
   double d2 = 0;
   for (int k = 0; k < 3; ++k) {
-    double d = std::max({n.lo[k] - p[k], 0.0, p[k] - n.hi[k]});
+    double d = p[k] < n.lo[k] ? n.lo[k] - p[k] : (p[k] > n.hi[k] ? p[k] - n.hi[k] : 0.0);
     d2 += d * d;
   }
   return d2;

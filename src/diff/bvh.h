@@ -38,14 +38,17 @@ class Bvh {
     Vec3 lo, hi;
     std::uint32_t first, count;  // leaf: range in order_; inner: count == 0, first = right child
   };
-  std::uint32_t Build(std::uint32_t begin, std::uint32_t end);
+  struct Item {
+    std::uint32_t tri;
+    float c[3];  // centroid
+  };
+  std::uint32_t Build(std::vector<Item>& items, std::uint32_t begin, std::uint32_t end);
   static double BoxDist2(const Node& n, const Vec3& p);
   ClosestHit Test(std::uint32_t tri, const Vec3& p) const;
 
   const std::vector<SurfaceTriangle>& tris_;
   std::vector<std::uint32_t> order_;
   std::vector<Node> nodes_;
-  std::vector<Vec3> centroid_;
 };
 
 }  // namespace meshpress::diff

@@ -110,6 +110,13 @@ struct SideStats {
 
 double Length(const Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
+// Component k of a per-vertex attribute at barycentric weights w of the corners v.
+template <typename T>
+double Interp(const std::vector<T>& values, const std::array<std::uint32_t, 3>& v,
+              const double w[3], int k) {
+  return w[0] * values[v[0]][k] + w[1] * values[v[1]][k] + w[2] * values[v[2]][k];
+}
+
 // Distances from points of `from` to `to`, and attribute deviations at matched points.
 class SideQuery {
  public:
@@ -118,8 +125,15 @@ class SideQuery {
     std::vector<std::vector<std::uint32_t>> subsets(to.submeshes.size());
     for (std::uint32_t i = 0; i < to.triangles.size(); ++i)
       subsets[to.triangles[i].submesh].push_back(i);
-    for (auto& s : subsets)
-      per_submesh_.emplace_back(std::make_unique<Bvh>(to.triangles, std::move(s)));
+    // A submesh that holds every triangle uses the global BVH.
+    for (auto& s : subsets) {
+      if (!s.empty() && s.size() == to.triangles.size()) {
+        per_submesh_.push_back(&global_);
+        continue;
+      }
+      owned_.emplace_back(std::make_unique<Bvh>(to.triangles, std::move(s)));
+      per_submesh_.push_back(owned_.back().get());
+    }
     // Each vertex once: the first corner that names it.
     std::unordered_set<std::uint64_t> seen;
     seen.reserve(from.triangles.size() * 2);
@@ -208,22 +222,14 @@ class SideQuery {
       return;
     }
     const Bvh& own = *per_submesh_[s];
-    ClosestHit h = own.Closest(p);
+    // The global closest point is also the closest of its own submesh.
+    ClosestHit h = to_.triangles[g.triangle].submesh == s ? g : own.Closest(p);
     double ds = std::sqrt(h.dist2);
     if (ds <= floor_) ds = 0;
     st.submesh_max[s] = std::max(st.submesh_max[s], ds);
     if (!sample) return;
     const SubmeshInfo& fa = from_.submeshes[s];
     const SubmeshInfo& ta = to_.submeshes[s];
-    auto interp2 = [](const std::array<std::array<double, 2>, 3>& v, const double b[3], int k) {
-      return b[0] * v[0][k] + b[1] * v[1][k] + b[2] * v[2][k];
-    };
-    auto interp3 = [](const std::array<Vec3, 3>& v, const double b[3], int k) {
-      return b[0] * v[0][k] + b[1] * v[1][k] + b[2] * v[2][k];
-    };
-    auto interp4 = [](const std::array<std::array<double, 4>, 3>& v, const double b[3], int k) {
-      return b[0] * v[0][k] + b[1] * v[1][k] + b[2] * v[2][k];
-    };
     // Among the triangles as close as the closest (seams: the same point on two triangles
     // with different attributes), the one whose attributes match best.
     std::array<double, 3> best = {INFINITY, INFINITY, INFINITY};
@@ -233,19 +239,18 @@ class SideQuery {
       const double b[3] = {c.b0, c.b1, c.b2};
       std::array<double, 3> dev = {0, 0, 0};
       if (fa.has_uv && ta.has_uv)
-        dev[0] = std::hypot(interp2(tri.uv, w, 0) - interp2(o.uv, b, 0),
-                            interp2(tri.uv, w, 1) - interp2(o.uv, b, 1));
+        dev[0] = std::hypot(Interp(fa.uv, tri.vertex, w, 0) - Interp(ta.uv, o.vertex, b, 0),
+                            Interp(fa.uv, tri.vertex, w, 1) - Interp(ta.uv, o.vertex, b, 1));
       if (fa.has_normal && ta.has_normal) {
-        Vec3 x, y;
-        for (int k = 0; k < 3; ++k) {
-          x[k] = interp3(tri.normal, w, k);
-          y[k] = interp3(o.normal, b, k);
-        }
-        dev[1] = Length({x[0] - y[0], x[1] - y[1], x[2] - y[2]});
+        Vec3 dn;
+        for (int k = 0; k < 3; ++k)
+          dn[k] = Interp(fa.normal, tri.vertex, w, k) - Interp(ta.normal, o.vertex, b, k);
+        dev[1] = Length(dn);
       }
       if (fa.has_colour && ta.has_colour)
         for (int k = 0; k < 4; ++k)
-          dev[2] = std::max(dev[2], std::abs(interp4(tri.colour, w, k) - interp4(o.colour, b, k)));
+          dev[2] = std::max(dev[2], std::abs(Interp(fa.colour, tri.vertex, w, k) -
+                                             Interp(ta.colour, o.vertex, b, k)));
       if (dev[0] + dev[1] + dev[2] < best[0] + best[1] + best[2]) best = dev;
     });
     if (best[0] == INFINITY) return;
@@ -261,7 +266,8 @@ class SideQuery {
   const DiffOptions& o_;
   double floor_;
   Bvh global_;
-  std::vector<std::unique_ptr<Bvh>> per_submesh_;
+  std::vector<std::unique_ptr<Bvh>> owned_;
+  std::vector<const Bvh*> per_submesh_;
   std::vector<bool> first_corner_;
   double per_area_ = 0;
 };

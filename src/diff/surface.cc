@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <unordered_map>
 
 #include "model/vertex_format.h"
 
@@ -32,6 +33,9 @@ Surface BuildSurface(const model::Asset& asset) {
   Surface s;
   s.min = {INFINITY, INFINITY, INFINITY};
   s.max = {-INFINITY, -INFINITY, -INFINITY};
+  std::size_t expected = 0;
+  for (const model::SubMesh& sm : asset.submeshes) expected += sm.index.indices.size() / 3;
+  s.triangles.reserve(expected);
   for (std::size_t si = 0; si < asset.submeshes.size(); ++si) {
     const model::SubMesh& sm = asset.submeshes[si];
     SubmeshInfo& info = s.submeshes.emplace_back();
@@ -49,6 +53,17 @@ Surface BuildSurface(const model::Asset& asset) {
     info.has_uv = uv != nullptr;
     info.has_normal = nrm != nullptr;
     info.has_colour = col != nullptr;
+    for (std::uint32_t v = 0; v < g->vertex_count; ++v) {
+      if (uv) {
+        auto u = model::DecodeElement(uv->type, g->ElementBytes(*uv, v));
+        info.uv.push_back({u[0], u[1]});
+      }
+      if (nrm) {
+        auto n = model::DecodeElement(nrm->type, g->ElementBytes(*nrm, v));
+        info.normal.push_back({n[0], n[1], n[2]});
+      }
+      if (col) info.colour.push_back(model::DecodeElement(col->type, g->ElementBytes(*col, v)));
+    }
     std::vector<std::uint32_t> corners;
     if (sm.index.indices.empty()) {
       corners.resize(g->vertex_count);
@@ -65,15 +80,6 @@ Surface BuildSurface(const model::Asset& asset) {
       for (int k = 0; k < 3; ++k) {
         auto d = model::DecodeElement(pos->type, g->ElementBytes(*pos, v[k]));
         t.p[k] = {d[0], d[1], d[2]};
-        if (uv) {
-          auto u = model::DecodeElement(uv->type, g->ElementBytes(*uv, v[k]));
-          t.uv[k] = {u[0], u[1]};
-        }
-        if (nrm) {
-          auto n = model::DecodeElement(nrm->type, g->ElementBytes(*nrm, v[k]));
-          t.normal[k] = {n[0], n[1], n[2]};
-        }
-        if (col) t.colour[k] = model::DecodeElement(col->type, g->ElementBytes(*col, v[k]));
         for (int j = 0; j < 3; ++j) {
           s.min[j] = std::min(s.min[j], t.p[k][j]);
           s.max[j] = std::max(s.max[j], t.p[k][j]);
@@ -106,34 +112,42 @@ Surface BuildSurface(const model::Asset& asset) {
     return s;
   }
   // Closedness on exact positions: every directed edge must meet its reverse exactly once.
-  // Edges as sorted arrays of bit patterns (a hash map of 3 million doubles would be slower).
-  using Key = std::array<std::uint64_t, 6>;
-  auto bits = [](const Vec3& a, const Vec3& b) {
-    Key k;
-    for (int j = 0; j < 3; ++j) {
-      k[j] = std::bit_cast<std::uint64_t>(a[j] == 0 ? 0.0 : a[j]);
-      k[3 + j] = std::bit_cast<std::uint64_t>(b[j] == 0 ? 0.0 : b[j]);
+  // Positions get integer ids (bit patterns, -0 as +0), edges become 64-bit keys to sort.
+  struct PosHash {
+    std::size_t operator()(const std::array<std::uint64_t, 3>& k) const {
+      std::uint64_t h = k[0] * 0x9E3779B97F4A7C15ull;
+      h = (h ^ (h >> 29) ^ k[1]) * 0xBF58476D1CE4E5B9ull;
+      h = (h ^ (h >> 32) ^ k[2]) * 0x94D049BB133111EBull;
+      return static_cast<std::size_t>(h ^ (h >> 31));
     }
-    return k;
   };
-  std::vector<Key> directed;
-  directed.reserve(s.triangles.size() * 3);
-  for (const SurfaceTriangle& t : s.triangles)
-    for (int k = 0; k < 3; ++k) directed.push_back(bits(t.p[k], t.p[(k + 1) % 3]));
-  std::sort(directed.begin(), directed.end());
-  auto count_of = [&](const Key& k) {
-    auto [lo, hi] = std::equal_range(directed.begin(), directed.end(), k);
-    return hi - lo;
+  std::unordered_map<std::array<std::uint64_t, 3>, std::uint32_t, PosHash> ids;
+  ids.reserve(s.triangles.size());
+  auto id_of = [&](const Vec3& p) {
+    std::array<std::uint64_t, 3> k;
+    for (int j = 0; j < 3; ++j) k[j] = std::bit_cast<std::uint64_t>(p[j] == 0 ? 0.0 : p[j]);
+    return ids.try_emplace(k, static_cast<std::uint32_t>(ids.size())).first->second;
   };
+  // Undirected edges (low id, high id) with the direction in the lowest bit: a closed,
+  // consistently oriented surface has every edge exactly twice, once each way.
+  std::vector<std::uint64_t> edges;
+  edges.reserve(s.triangles.size() * 3);
+  for (const SurfaceTriangle& t : s.triangles) {
+    std::uint64_t v[3] = {id_of(t.p[0]), id_of(t.p[1]), id_of(t.p[2])};
+    for (int k = 0; k < 3; ++k) {
+      std::uint64_t a = v[k], b = v[(k + 1) % 3];
+      edges.push_back(a < b ? (a << 33 | b << 1) : (b << 33 | a << 1 | 1));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
   bool closed = true;
-  for (std::size_t i = 0; i < directed.size(); ++i) {
-    const Key& e = directed[i];
-    Key reverse = {e[3], e[4], e[5], e[0], e[1], e[2]};
-    auto n_reverse = count_of(reverse);
-    if (n_reverse == 0) ++s.open_edges;
-    bool single =
-        (i == 0 || directed[i - 1] != e) && (i + 1 == directed.size() || directed[i + 1] != e);
-    closed = closed && single && n_reverse == 1;
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while (j < edges.size() && (edges[j] >> 1) == (edges[i] >> 1)) ++j;
+    bool pair = j - i == 2 && (edges[i] & 1) != (edges[i + 1] & 1);
+    if (j - i == 1) ++s.open_edges;
+    closed = closed && pair;
+    i = j;
   }
   s.closed = closed;
   if (closed) {

@@ -16,9 +16,6 @@ using Vec3 = std::array<double, 3>;
 
 struct SurfaceTriangle {
   std::array<Vec3, 3> p;
-  std::array<std::array<double, 2>, 3> uv{};
-  std::array<Vec3, 3> normal{};
-  std::array<std::array<double, 4>, 3> colour{};
   std::uint32_t submesh = 0;
   std::uint32_t index = 0;                // triangle number within its submesh
   std::array<std::uint32_t, 3> vertex{};  // vertex indices in the submesh's geometry
@@ -27,6 +24,11 @@ struct SurfaceTriangle {
 struct SubmeshInfo {
   std::string material;
   bool has_uv = false, has_normal = false, has_colour = false;
+  // Decoded attributes per vertex of the submesh's geometry (empty when absent); triangles
+  // refer to them through SurfaceTriangle::vertex.
+  std::vector<std::array<double, 2>> uv;
+  std::vector<Vec3> normal;
+  std::vector<std::array<double, 4>> colour;
   double area = 0;
   std::uint64_t triangles = 0;
 };

@@ -3,3 +3,5 @@
 find_package(tinyxml2 REQUIRED)
 add_executable(xml_parse_only xml_parse_only.cc)
 target_link_libraries(xml_parse_only PRIVATE meshpress::core tinyxml2::tinyxml2 meshpress_warnings)
+add_executable(diff_speed diff_speed.cc)
+target_link_libraries(diff_speed PRIVATE meshpress::core meshpress_warnings)
