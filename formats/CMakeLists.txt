@@ -6,6 +6,10 @@ add_library(meshpress_formats
   ogre_binary/reader.cc
   ogre_binary/writer.cc
   ogre_binary/versions.cc
+  max3ds/chunk_ids.cc
+  max3ds/reader.cc
+  max3ds/smoothing.cc
+  max3ds/writer.cc
 )
 add_library(meshpress::formats ALIAS meshpress_formats)
 target_include_directories(meshpress_formats PUBLIC ${PROJECT_SOURCE_DIR})

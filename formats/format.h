@@ -18,12 +18,17 @@ namespace meshpress::formats {
 
 struct ReadOptions {
   bool ignore_lengths = false;  // Ogre binary: accept v1.100 files with wrong chunk lengths
+  // Formats whose up axis is not Ogre's (.3ds is Z-up): rotate into Y-up on read and back on
+  // write. false keeps the file's coordinates (--no-axis-conversion).
+  bool axis_conversion = true;
+  bool salvage = false;  // .3ds: keep the complete part of a damaged file, with warnings
 };
 
 struct WriteOptions {
   // Format version as the user names it ("1.8" for Ogre binary); empty = keep or latest.
   std::string version;
   std::optional<ByteOrder> byte_order;
+  bool axis_conversion = true;  // see ReadOptions::axis_conversion
 };
 
 struct Format {

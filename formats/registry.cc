@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "formats/max3ds/max3ds.h"
 #include "formats/ogre_binary/ogre_binary.h"
 #include "formats/ogre_binary/versions.h"
 
@@ -32,9 +33,27 @@ Result<std::vector<std::uint8_t>> WriteOgreBinary(const model::Asset& asset,
   return ogre_binary::Write(asset, o, diag);
 }
 
+Result<model::Asset> ReadMax3ds(std::span<const std::uint8_t> bytes, Diagnostics& diag,
+                                const ReadOptions& options) {
+  max3ds::ReadOptions o;
+  o.axis_conversion = options.axis_conversion;
+  o.salvage = options.salvage;
+  return max3ds::Read(bytes, diag, o);
+}
+
+Result<std::vector<std::uint8_t>> WriteMax3ds(const model::Asset& asset,
+                                              const WriteOptions& options, Diagnostics& diag) {
+  if (!options.version.empty() || options.byte_order)
+    return Status(ErrorCode::kUnsupported, ".3ds has one version and byte order (little-endian)");
+  max3ds::WriteOptions o;
+  o.axis_conversion = options.axis_conversion;
+  return max3ds::Write(asset, o, diag);
+}
+
 const std::vector<Format>& Registry() {
   static const std::vector<Format> kFormats = {
       {"ogre-mesh", {".mesh"}, &ogre_binary::Probe, &ReadOgreBinary, &WriteOgreBinary},
+      {"3ds", {".3ds"}, &max3ds::Probe, &ReadMax3ds, &WriteMax3ds},
   };
   return kFormats;
 }

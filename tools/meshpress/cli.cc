@@ -38,6 +38,8 @@ Result<model::Asset> LoadAsset(const std::string& path, Diagnostics& diag,
   ASSIGN_OR_RETURN(std::vector<std::uint8_t> bytes, ReadFile(path));
   formats::ReadOptions ro;
   ro.ignore_lengths = options.ignore_lengths;
+  ro.axis_conversion = !options.no_axis_conversion;
+  ro.salvage = options.salvage;
   Result<model::Asset> asset = formats::ReadAsset(path, bytes, diag, ro);
   if (!asset.ok()) {
     const Status& s = asset.status();

@@ -28,6 +28,8 @@ enum ExitCode : int {
 // Options every command that reads a file understands.
 struct InputOptions {
   bool ignore_lengths = false;
+  bool no_axis_conversion = false;  // .3ds: keep Z-up (also for the output of convert)
+  bool salvage = false;             // .3ds: read the complete part of a damaged file
 };
 
 // Prints "meshpress: error: <status>" and returns the exit code for it; `reading` tells

@@ -26,6 +26,11 @@ void AddConvertCommand(CLI::App& app, int& exit_code) {
                 "Refuse (exit 5, nothing written) when the output cannot hold everything");
   cmd->add_flag("--ignore-lengths", args->input.ignore_lengths,
                 "Accept v1.100 files whose stored chunk lengths are wrong (parse by content)");
+  cmd->add_flag("--no-axis-conversion", args->input.no_axis_conversion,
+                ".3ds: keep 3DS's Z-up coordinates and texture origin instead of converting "
+                "to and from Ogre's Y-up");
+  cmd->add_flag("--salvage", args->input.salvage,
+                ".3ds: read what is complete in a damaged file (warnings say what was skipped)");
   cmd->callback([args, &exit_code] {
     Diagnostics diag;
     Result<model::Asset> asset = LoadAsset(args->in, diag, args->input);
@@ -36,6 +41,7 @@ void AddConvertCommand(CLI::App& app, int& exit_code) {
     }
     formats::WriteOptions wo;
     wo.version = args->version;
+    wo.axis_conversion = !args->input.no_axis_conversion;
     if (!args->endian.empty())
       wo.byte_order = args->endian == "big" ? ByteOrder::kBig : ByteOrder::kLittle;
     Status s = SaveAsset(*asset, args->out, wo, args->strict, diag);
