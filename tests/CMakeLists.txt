@@ -23,3 +23,25 @@ meshpress_test(ogre_binary_tests ogre_binary_corpus_test.cc ogre_binary_robustne
 add_dependencies(ogre_binary_tests meshpress)
 meshpress_test(cli_tests cli_test.cc)
 add_dependencies(cli_tests meshpress)
+
+# .3ds: lib3ds (Debian's lib3ds-dev) only as a test oracle, in its own process.
+find_library(LIB3DS_LIBRARY NAMES 3ds)
+find_path(LIB3DS_INCLUDE_DIR lib3ds/file.h)
+set(MESHPRESS_LIB3DS_ORACLE "")
+if(LIB3DS_LIBRARY AND LIB3DS_INCLUDE_DIR)
+  enable_language(C)
+  add_executable(lib3ds_oracle lib3ds_oracle.c)
+  target_include_directories(lib3ds_oracle SYSTEM PRIVATE ${LIB3DS_INCLUDE_DIR})
+  target_link_libraries(lib3ds_oracle PRIVATE ${LIB3DS_LIBRARY})
+  set(MESHPRESS_LIB3DS_ORACLE "$<TARGET_FILE:lib3ds_oracle>")
+else()
+  message(WARNING "lib3ds not found (tools/install-deps.sh installs lib3ds-dev): the lib3ds "
+                  "comparisons of max3ds_tests will fail")
+endif()
+meshpress_test(max3ds_tests max3ds_testing.cc max3ds_corpus_test.cc max3ds_roundtrip_test.cc
+  max3ds_smoothing_test.cc max3ds_robustness_test.cc max3ds_cli_test.cc)
+target_compile_definitions(max3ds_tests PRIVATE MESHPRESS_LIB3DS_ORACLE="${MESHPRESS_LIB3DS_ORACLE}")
+add_dependencies(max3ds_tests meshpress)
+if(TARGET lib3ds_oracle)
+  add_dependencies(max3ds_tests lib3ds_oracle)
+endif()

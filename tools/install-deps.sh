@@ -14,7 +14,7 @@ packages=(
   # fuzzing (libFuzzer) and sanitizers with clang
   clang libclang-rt-14-dev
   # real clients the tests check our output against
-  ogre-1.12-tools assimp-utils
+  ogre-1.12-tools assimp-utils lib3ds-dev
 )
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(hyperfine time)

@@ -786,7 +786,10 @@ void Reader::BuildObject(MeshData& mesh, Asset& asset) {
 
   const bool rotate = options_.axis_conversion;
   const std::uint16_t stride = has_uv ? 32 : 24;
+  std::vector<std::size_t> faces_of(names.size(), 0);
+  for (std::uint32_t m : material_of) ++faces_of[m];
   for (std::uint32_t slot = 0; slot < names.size(); ++slot) {
+    if (faces_of[slot] == 0) continue;  // a group whose faces were all dropped
     model::SubMesh sm;
     sm.material = names[slot];
     sm.operation = model::kTriangleList;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <set>
@@ -28,6 +29,7 @@ constexpr std::size_t kObjectNameLimit = 10;        // 3D Studio convention (3ds
 constexpr std::size_t kMaterialNameLimit = 16;      // 3D Studio convention
 constexpr std::size_t kTextureNameLimit = 63;       // lib3ds rejects files with 64+ byte names
 constexpr std::size_t kTextureNameConvention = 12;  // 8.3
+constexpr double kNormalWarnDegrees = 5.0;
 
 Status Processing(std::string message) { return {ErrorCode::kProcessing, std::move(message)}; }
 
@@ -133,6 +135,8 @@ class Writer {
               normal_mismatches_ = 0, corners_checked_ = 0, bit_conflicts_ = 0,
               colours_rounded_ = 0, positions_rounded_ = 0, submeshes_without_normals_ = 0,
               stored_masks_dropped_ = 0;
+  std::size_t normal_breaks_ = 0;
+  double max_deviation_ = 0;
   std::string first_rename_;
 };
 
@@ -496,8 +500,20 @@ void Writer::WritePart(const ObjectBuild& obj, const std::string& name, std::siz
     if (!obj.tris[i].has_normals) continue;
     for (int c = 0; c < 3; ++c) {
       ++corners_checked_;
-      if (!SameDirection(computed[(i - begin) * 3 + c], obj.tris[i].normal[c]))
-        ++normal_mismatches_;
+      const Vec3f& want = obj.tris[i].normal[c];
+      const Vec3f& got = computed[(i - begin) * 3 + c];
+      if (SameDirection(got, want)) continue;
+      ++normal_mismatches_;
+      const double lw = std::sqrt(double{want[0]} * want[0] + double{want[1]} * want[1] +
+                                  double{want[2]} * want[2]);
+      double cosine = lw > 0 ? (double{got[0]} * want[0] + double{got[1]} * want[1] +
+                                double{got[2]} * want[2]) /
+                                   lw
+                             : -1.0;
+      if (!(cosine >= -1.0)) cosine = -1.0;  // NaN normals count as opposite
+      const double degrees = std::acos(std::min(1.0, cosine)) * 180.0 / 3.14159265358979323846;
+      max_deviation_ = std::max(max_deviation_, degrees);
+      if (degrees > kNormalWarnDegrees) ++normal_breaks_;
     }
   }
 
@@ -650,11 +666,21 @@ Result<std::vector<std::uint8_t>> Writer::Run() {
   if (strips_)
     diag_.Note("operation",
                std::to_string(strips_) + " triangle strips or fans written as triangle lists");
-  if (normal_mismatches_)
-    diag_.Warn("normals", std::to_string(normal_mismatches_) + " of " +
-                              std::to_string(corners_checked_) +
-                              " corner normals cannot be expressed by smoothing groups; "
-                              "readers will compute different ones there");
+  // .3ds stores no normals: readers sum face normals per smoothing group. Small deviations
+  // (a smooth Ogre mesh whose normals are not such sums) are a note; normals that end up
+  // more than 5 degrees away (a hard edge made smooth or the reverse) are a loss.
+  if (normal_mismatches_) {
+    char max[32];
+    std::snprintf(max, sizeof max, "%.2f", max_deviation_);
+    const std::string text = std::to_string(normal_mismatches_) + " of " +
+                             std::to_string(corners_checked_) +
+                             " corner normals are not what readers compute from the smoothing "
+                             "groups (up to " + max + " degrees away";
+    if (normal_breaks_)
+      diag_.Warn("normals", text + ", " + std::to_string(normal_breaks_) + " beyond 5 degrees)");
+    else
+      diag_.Note("normals", text + ")");
+  }
   if (bit_conflicts_)
     diag_.Warn("smoothing_groups", std::to_string(bit_conflicts_) +
                                        " smoothing groups share a bit with a neighbour: more "
