@@ -5,7 +5,6 @@
 
 #include <bit>
 #include <cstring>
-#include <regex>
 #include <sstream>
 
 #include "model/vertex_format.h"
@@ -135,22 +134,33 @@ AssimpInfo RunAssimpInfo(const std::filesystem::path& file) {
     info.error = "assimp exit " + std::to_string(r.exit_code) + ": " + r.out + r.err;
     return info;
   }
+  // Lines "Faces:              108" and, after "Named Materials:", "    'name' (prop) ...".
+  // (Parsed by hand: std::regex trips GCC 12's -Wmaybe-uninitialized under ASan.)
   std::istringstream in(r.out);
   std::string line;
-  std::smatch m;
-  static const std::regex kCount(R"(^(Meshes|Materials|Vertices|Faces):\s+(\d+)$)");
-  static const std::regex kName(R"(^    '(.*)' \(prop\))");
   bool in_materials = false;
   while (std::getline(in, line)) {
-    if (std::regex_match(line, m, kCount)) {
-      std::uint64_t v = std::stoull(m[2]);
-      if (m[1] == "Meshes") info.meshes = v;
-      if (m[1] == "Materials") info.materials = v;
-      if (m[1] == "Vertices") info.vertices = v;
-      if (m[1] == "Faces") info.faces = v;
+    for (const char* key : {"Meshes:", "Materials:", "Vertices:", "Faces:"}) {
+      if (!line.starts_with(key)) continue;
+      const std::string rest = line.substr(std::strlen(key));
+      const std::size_t digits = rest.find_first_not_of(' ');
+      if (digits == std::string::npos ||
+          rest.find_first_not_of("0123456789", digits) != std::string::npos)
+        continue;
+      const std::uint64_t v = std::stoull(rest.substr(digits));
+      const std::string k = key;
+      if (k == "Meshes:") info.meshes = v;
+      if (k == "Materials:") info.materials = v;
+      if (k == "Vertices:") info.vertices = v;
+      if (k == "Faces:") info.faces = v;
     }
     if (line.starts_with("Named Materials:")) in_materials = true;
-    if (in_materials && std::regex_search(line, m, kName)) info.material_names.push_back(m[1]);
+    const std::string suffix = "' (prop)";
+    if (in_materials && line.starts_with("    '")) {
+      const std::size_t end = line.rfind(suffix);
+      if (end != std::string::npos && end >= 5)
+        info.material_names.push_back(line.substr(5, end - 5));
+    }
   }
   info.ok = true;
   return info;

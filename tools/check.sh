@@ -56,5 +56,6 @@ run_fuzzer() {  # name seed-folder
   rm -rf "$work"
 }
 run_fuzzer fuzz_ogre_binary ../shared/corpus/ogre
+run_fuzzer fuzz_max3ds ../shared/corpus/3ds
 
 step "all checks passed"

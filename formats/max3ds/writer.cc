@@ -50,7 +50,15 @@ struct ObjectBuild {
   std::vector<std::array<float, 2>> uvs;
   bool has_uvs = false;
   std::vector<Tri> tris;
-  std::unordered_map<std::string, std::uint32_t> weld;  // (position, uv) bits -> vertex
+  // (position, uv) bits -> vertex
+  struct KeyHash {
+    std::size_t operator()(const std::array<std::uint32_t, 5>& k) const {
+      std::size_t h = 0;
+      for (std::uint32_t x : k) h = (h ^ x) * 0x100000001B3ull;
+      return h;
+    }
+  };
+  std::unordered_map<std::array<std::uint32_t, 5>, std::uint32_t, KeyHash> weld;
 };
 
 struct WrittenMaterial {
@@ -277,10 +285,9 @@ void Writer::AddSubmesh(const model::SubMesh& sm, std::size_t index, ObjectBuild
       uv = {static_cast<float>(t[0]), static_cast<float>(t[1])};
       if (rotate) uv[1] = static_cast<float>(1.0 - double{uv[1]});
     }
-    std::string key(20, '\0');
-    const std::uint32_t bits[5] = {Float32(q[0]).bits(), Float32(q[1]).bits(), Float32(q[2]).bits(),
-                                   Float32(uv[0]).bits(), Float32(uv[1]).bits()};
-    std::memcpy(key.data(), bits, sizeof bits);
+    const std::array<std::uint32_t, 5> key = {Float32(q[0]).bits(), Float32(q[1]).bits(),
+                                              Float32(q[2]).bits(), Float32(uv[0]).bits(),
+                                              Float32(uv[1]).bits()};
     auto [it, inserted] =
         obj.weld.try_emplace(key, static_cast<std::uint32_t>(obj.positions.size()));
     if (inserted) {
@@ -506,10 +513,11 @@ void Writer::WritePart(const ObjectBuild& obj, const std::string& name, std::siz
       ++normal_mismatches_;
       const double lw = std::sqrt(double{want[0]} * want[0] + double{want[1]} * want[1] +
                                   double{want[2]} * want[2]);
-      double cosine = lw > 0 ? (double{got[0]} * want[0] + double{got[1]} * want[1] +
-                                double{got[2]} * want[2]) /
-                                   lw
-                             : -1.0;
+      double cosine =
+          lw > 0
+              ? (double{got[0]} * want[0] + double{got[1]} * want[1] + double{got[2]} * want[2]) /
+                    lw
+              : -1.0;
       if (!(cosine >= -1.0)) cosine = -1.0;  // NaN normals count as opposite
       const double degrees = std::acos(std::min(1.0, cosine)) * 180.0 / 3.14159265358979323846;
       max_deviation_ = std::max(max_deviation_, degrees);
@@ -675,7 +683,8 @@ Result<std::vector<std::uint8_t>> Writer::Run() {
     const std::string text = std::to_string(normal_mismatches_) + " of " +
                              std::to_string(corners_checked_) +
                              " corner normals are not what readers compute from the smoothing "
-                             "groups (up to " + max + " degrees away";
+                             "groups (up to " +
+                             max + " degrees away";
     if (normal_breaks_)
       diag_.Warn("normals", text + ", " + std::to_string(normal_breaks_) + " beyond 5 degrees)");
     else

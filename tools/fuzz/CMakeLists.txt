@@ -7,3 +7,4 @@ function(meshpress_fuzzer name)
 endfunction()
 
 meshpress_fuzzer(fuzz_ogre_binary fuzz_ogre_binary.cc)
+meshpress_fuzzer(fuzz_max3ds fuzz_max3ds.cc)
