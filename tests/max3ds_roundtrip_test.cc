@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <set>
+#include <sstream>
 
 #include "formats/max3ds/max3ds.h"
 #include "formats/max3ds/smoothing.h"
@@ -271,6 +272,53 @@ TEST(Max3dsWriter, OgreCorpusMeshesAreWritten) {
     if (std::string(name) == "models_robot.mesh") {
       EXPECT_TRUE(wdiag.Names("bone_assignments"));
     }
+  }
+}
+
+}  // namespace
+}  // namespace meshpress
+
+namespace meshpress {
+namespace {
+
+// Bounding box of the "v" lines of an OBJ file assimp exported (node transforms applied).
+std::array<double, 6> ObjBounds(const std::filesystem::path& obj) {
+  std::array<double, 6> b{1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
+  std::istringstream in(testing::ReadText(obj));
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.starts_with("v ")) continue;
+    std::istringstream v(line.substr(2));
+    double p[3];
+    v >> p[0] >> p[1] >> p[2];
+    for (int k = 0; k < 3; ++k) {
+      b[k] = std::min(b[k], p[k]);
+      b[k + 3] = std::max(b[k + 3], p[k]);
+    }
+  }
+  return b;
+}
+
+// assimp places the geometry of our file where it places the original's: world-space
+// vertices with identity MESH_MATRIX and identity keyframer tracks (3ds-format.md 7). The
+// two animated files are left out: their keyframer does not compose to their stored
+// vertices (3ds-format.md 7 names exactly these two), so assimp moves their originals.
+TEST(Max3dsWriter, AssimpPlacesOurGeometryLikeTheOriginal) {
+  for (const auto& file : ValidFiles()) {
+    const std::string name = file.filename().string();
+    if (name == "RotatingCube.3DS" || name == "CameraRollAnimWithChildObject.3ds") continue;
+    Diagnostics diag;
+    model::Asset a = Must(m3::Read(testing::ReadBytes(file), diag));
+    testing::TempDir dir;
+    testing::WriteBytes(dir / "ours.3ds", Must(m3::Write(a, {}, diag)));
+    auto r1 = testing::Run({"assimp", "export", file.string(), (dir / "orig.obj").string()});
+    auto r2 = testing::Run(
+        {"assimp", "export", (dir / "ours.3ds").string(), (dir / "ours.obj").string()});
+    ASSERT_EQ(r1.exit_code, 0) << r1.out << r1.err;
+    ASSERT_EQ(r2.exit_code, 0) << r2.out << r2.err;
+    const auto b1 = ObjBounds(dir / "orig.obj"), b2 = ObjBounds(dir / "ours.obj");
+    for (int k = 0; k < 6; ++k)
+      EXPECT_NEAR(b1[k], b2[k], 1e-4 * std::max(1.0, std::fabs(b1[k]))) << name << " " << k;
   }
 }
 
