@@ -91,11 +91,12 @@ class Reader {
   }
   // Structural damage: an error, or in salvage mode a warning and Ok (the caller then skips
   // the broken part).
-  Status Damage(std::size_t at, const std::string& message) {
+  // `salvaged` says what salvage mode does about it.
+  Status Damage(std::size_t at, const std::string& message,
+                const std::string& salvaged = "the chunk is skipped") {
     if (!options_.salvage) return InvalidInput(message, Location(at));
-    if (++damage_count_ <= 20) {
-      diag_.Warn("damaged", Location(at) + ": " + message + "; the rest of it is skipped");
-    }
+    if (++damage_count_ <= 20)
+      diag_.Warn("damaged", Location(at) + ": " + message + "; " + salvaged);
     return Status::Ok();
   }
   // A loss of content in a readable file: one warning per message.
@@ -146,12 +147,16 @@ class Reader {
     const std::uint64_t need = std::uint64_t{count} * size;
     if (need <= b.remaining()) return Status::Ok();
     usable = static_cast<std::uint32_t>(b.remaining() / size);
-    return Damage(b.offset(), std::string(what) + " count " + std::to_string(count) + " needs " +
-                                  std::to_string(need) + " bytes, only " +
-                                  std::to_string(b.remaining()) + " left in the chunk");
+    return Damage(b.offset(),
+                  std::string(what) + " count " + std::to_string(count) + " needs " +
+                      std::to_string(need) + " bytes, only " + std::to_string(b.remaining()) +
+                      " left in the chunk",
+                  "only the " + std::to_string(usable) + " complete ones are read");
   }
   void ExtraBytes(Body& b, const std::string& what) {
-    if (b.remaining() > 0) Skipped("extra_bytes", 0), extra_bytes_.push_back(what);
+    if (b.remaining() == 0) return;
+    Skipped("extra_bytes", 0);  // reported as a list of `extra_bytes_`
+    extra_bytes_.push_back(what);
   }
 
   // --- chunks ---
@@ -201,15 +206,18 @@ Status Reader::Children(std::size_t begin, std::size_t end, const char* parent, 
     c.id = LoadUnsigned<std::uint16_t>(file_.data() + pos, ByteOrder::kLittle);
     length = LoadUnsigned<std::uint32_t>(file_.data() + pos + 2, ByteOrder::kLittle);
     if (length < kChunkHeaderSize) {
-      RETURN_IF_ERROR(Damage(pos, ChunkName(c.id) + " stores length " + std::to_string(length) +
-                                      ", shorter than its 6-byte header (corrupt file)"));
+      RETURN_IF_ERROR(Damage(pos,
+                             ChunkName(c.id) + " stores length " + std::to_string(length) +
+                                 ", shorter than its 6-byte header (corrupt file)",
+                             std::string("the rest of ") + parent + " is skipped"));
       return Status::Ok();  // salvage: stop this level, it cannot be walked further
     }
     if (length > end - pos) {
-      RETURN_IF_ERROR(Damage(pos, ChunkName(c.id) + " stores length " + std::to_string(length) +
-                                      " but only " + std::to_string(end - pos) +
-                                      " bytes are left in " + parent +
-                                      " (the file is truncated or corrupt)"));
+      RETURN_IF_ERROR(Damage(pos,
+                             ChunkName(c.id) + " stores length " + std::to_string(length) +
+                                 " but only " + std::to_string(end - pos) + " bytes are left in " +
+                                 parent + " (the file is truncated or corrupt)",
+                             std::string("read up to the end of ") + parent));
       c.end = end;  // salvage: cut at the parent's end
     } else {
       c.end = pos + length;
@@ -244,8 +252,10 @@ Result<Asset> Reader::Run() {
                         "offset 0x0");
   main.end = length;
   if (length > file_.size()) {
-    RETURN_IF_ERROR(Damage(0, "truncated: MAIN (0x4D4D) stores length " + std::to_string(length) +
-                                  " but the file has " + std::to_string(file_.size()) + " bytes"));
+    RETURN_IF_ERROR(Damage(0,
+                           "truncated: MAIN (0x4D4D) stores length " + std::to_string(length) +
+                               " but the file has " + std::to_string(file_.size()) + " bytes",
+                           "read up to the end of the file"));
     main.end = file_.size();
   } else if (length < file_.size()) {
     diag_.Note("trailing_bytes", std::to_string(file_.size() - length) +
