@@ -36,8 +36,8 @@ Status Processing(std::string message) { return {ErrorCode::kProcessing, std::mo
 // A triangle ready to be placed in an object: positions in the file's axes, welded vertex
 // indices, and what the face carries.
 struct Tri {
-  std::uint32_t v[3];  // welded vertices of the object
-  Vec3f normal[3];     // corner normals in the file's axes (valid if has_normals)
+  std::uint32_t v[3];    // welded vertices of the object
+  Vec3f normal[3] = {};  // corner normals in the file's axes (valid if has_normals)
   bool has_normals = false;
   std::uint32_t material;  // index into the written material list
   std::optional<std::uint32_t> mask;
