@@ -39,7 +39,7 @@ struct Tri {
   std::uint32_t v[3];    // welded vertices of the object
   Vec3f normal[3] = {};  // corner normals in the file's axes (valid if has_normals)
   bool has_normals = false;
-  std::uint32_t material;  // index into the written material list
+  std::uint32_t material = 0;  // index into the written material list
   std::optional<std::uint32_t> mask;
   std::uint16_t flags = 0x0007;
 };
