@@ -73,6 +73,29 @@ TEST(Max3dsCli, ConvertThroughOgreAndBack) {
   EXPECT_EQ(Meshpress({"convert", in, (dir / "x.3ds").string(), "--endian", "big"}).exit_code, 3);
 }
 
+// Ogre's own tool loads the .mesh made from every corpus .3ds (bounds, 16-bit indices,
+// submesh names all acceptable to Ogre 1.12).
+TEST(Max3dsCli, OgreLoadsTheMeshesMadeFromEveryCorpusFile) {
+  ASSERT_TRUE(testing::HaveProgram("OgreXMLConverter")) << "ogre-1.12-tools (install-deps.sh)";
+  for (const auto& file : testing::CorpusFiles("3ds")) {
+    if (file.filename() == "invalid_empty.3ds") continue;
+    testing::TempDir dir;
+    auto r = Meshpress({"convert", file.string(), (dir / "o.mesh").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    auto x = testing::Run(
+        {"OgreXMLConverter", (dir / "o.mesh").string(), (dir / "o.mesh.xml").string()}, dir.path());
+    ASSERT_EQ(x.exit_code, 0) << file << x.out << x.err;
+    const std::string xml = testing::ReadText(dir / "o.mesh.xml");
+    Diagnostics diag;
+    Result<model::Asset> a = formats::max3ds::Read(testing::ReadBytes(file), diag);
+    ASSERT_TRUE(a.ok());
+    std::size_t submeshes = 0;
+    for (std::size_t at = 0; (at = xml.find("<submesh ", at)) != std::string::npos; ++at)
+      ++submeshes;
+    EXPECT_EQ(submeshes, a->submeshes.size()) << file;
+  }
+}
+
 // --no-axis-conversion keeps the file's Z-up values in the .mesh output.
 TEST(Max3dsCli, NoAxisConversionKeepsTheFilesCoordinates) {
   testing::TempDir dir;
