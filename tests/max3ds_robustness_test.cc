@@ -268,11 +268,19 @@ TEST(Max3dsRobustness, ManyFacesAtOnePositionStayFast) {
     m.faces.push_back({0, 1, 2});
     m.masks.push_back(1u << (i % 32));
   }
+  // And 5,000 distinct masks at one position (the sums cost d^2 in distinct masks d).
+  testing::TestMesh d = m;
+  d.faces.resize(5000);
+  d.masks.resize(5000);
+  for (std::uint32_t i = 0; i < 5000; ++i) d.masks[i] = i + 1;
   Diagnostics diag;
   Result<model::Asset> a = m3::Read(testing::Build3ds({m}), diag);
   ASSERT_TRUE(a.ok());
   Diagnostics wdiag;
   EXPECT_TRUE(m3::Write(*a, {}, wdiag).ok());
+  Result<model::Asset> b = m3::Read(testing::Build3ds({d}), diag);
+  ASSERT_TRUE(b.ok());
+  EXPECT_TRUE(m3::Write(*b, {}, wdiag).ok());
 }
 
 }  // namespace

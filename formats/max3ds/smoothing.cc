@@ -94,6 +94,7 @@ std::vector<Vec3f> CornerNormals(std::span<const Vec3f> positions, std::span<con
   std::vector<Vec3f> smoothed;
   std::vector<std::uint32_t> slot;  // distinct index of each corner of the run
   for (std::size_t r = 0; r + 1 < runs.size(); ++r) {
+    std::unordered_map<std::uint32_t, std::uint32_t> slot_of;  // masks after the 16th
     distinct.clear();
     exact_sum.clear();
     slot.clear();
@@ -106,9 +107,17 @@ std::vector<Vec3f> CornerNormals(std::span<const Vec3f> positions, std::span<con
         slot.push_back(0);
         continue;
       }
+      // Distinct masks: a linear search while there are few (the normal case), a map for
+      // the rest, so that thousands of faces at one position (damaged input) stay linear.
       std::size_t k = 0;
-      while (k < distinct.size() && distinct[k] != m) ++k;
+      const std::size_t scan = std::min<std::size_t>(distinct.size(), 16);
+      while (k < scan && distinct[k] != m) ++k;
+      if (k == scan && distinct.size() > 16) {
+        auto found = slot_of.find(m);
+        k = found != slot_of.end() ? found->second : distinct.size();
+      }
       if (k == distinct.size()) {
+        if (k >= 16) slot_of.emplace(m, static_cast<std::uint32_t>(k));
         distinct.push_back(m);
         exact_sum.push_back({0, 0, 0});
       }
