@@ -33,6 +33,9 @@ if(LIB3DS_LIBRARY AND LIB3DS_INCLUDE_DIR)
   add_executable(lib3ds_oracle lib3ds_oracle.c)
   target_include_directories(lib3ds_oracle SYSTEM PRIVATE ${LIB3DS_INCLUDE_DIR})
   target_link_libraries(lib3ds_oracle PRIVATE ${LIB3DS_LIBRARY})
+  # An oracle of a foreign library: not instrumented by the sanitizer builds.
+  target_compile_options(lib3ds_oracle PRIVATE -fno-sanitize=all)
+  target_link_options(lib3ds_oracle PRIVATE -fno-sanitize=all)
   set(MESHPRESS_LIB3DS_ORACLE "$<TARGET_FILE:lib3ds_oracle>")
 else()
   message(WARNING "lib3ds not found (tools/install-deps.sh installs lib3ds-dev): the lib3ds "
