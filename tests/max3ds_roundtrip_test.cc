@@ -256,7 +256,8 @@ TEST(Max3dsWriter, BigMeshIsSplitIntoValidObjects) {
 // An Ogre mesh from the corpus (shared geometry, several submeshes) becomes a .3ds file that
 // assimp reads with the same triangle count.
 TEST(Max3dsWriter, OgreCorpusMeshesAreWritten) {
-  for (const char* name : {"models_ogrehead.mesh", "models_robot.mesh", "models_ninja.mesh"}) {
+  for (const char* name : {"models_ogrehead.mesh", "models_robot.mesh", "models_ninja.mesh",
+                           "models_knot.mesh", "models_RZR-002.mesh", "testmirroreduvmesh.mesh"}) {
     Diagnostics diag;
     model::Asset a = Must(ob::Read(testing::ReadBytes(testing::CorpusFile("ogre", name)), diag));
     Diagnostics wdiag;
@@ -272,6 +273,73 @@ TEST(Max3dsWriter, OgreCorpusMeshesAreWritten) {
     if (std::string(name) == "models_robot.mesh") {
       EXPECT_TRUE(wdiag.Names("bone_assignments"));
     }
+    if (std::string(name) == "testmirroreduvmesh.mesh") {
+      EXPECT_TRUE(wdiag.Names("tangents"));
+    }
+    // Positions come back exactly (shared geometry included), as a multiset of triangles.
+    std::multiset<std::array<std::uint32_t, 9>> before, after;
+    for (auto [x, out] : {std::pair{&a, &before}, std::pair{&b, &after}})
+      for (std::size_t s = 0; s < x->submeshes.size(); ++s) {
+        auto c = testing::Corners(*x, s);
+        for (std::size_t i = 0; i + 2 < c.size(); i += 3) {
+          std::array<std::uint32_t, 9> key;
+          for (int k = 0; k < 9; ++k) key[k] = Float32(c[i + k / 3].position[k % 3]).bits();
+          out->insert(key);
+        }
+      }
+    EXPECT_TRUE(before == after) << name;
+  }
+}
+
+// A point cloud has nothing .3ds can hold: the writer refuses with a warning naming it.
+TEST(Max3dsWriter, PointListsAreSkippedAndNothingIsAnError) {
+  Diagnostics diag;
+  model::Asset a =
+      Must(ob::Read(testing::ReadBytes(testing::CorpusFile("ogre", "models_lego.mesh")), diag));
+  Diagnostics wdiag;
+  Result<std::vector<std::uint8_t>> r = m3::Write(a, {}, wdiag);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), ErrorCode::kProcessing);
+  EXPECT_TRUE(wdiag.Names("submeshes"));
+}
+
+// Strips and fans become lists with the same triangles (strip winding alternates).
+TEST(Max3dsWriter, StripsAndFansBecomeLists) {
+  model::Asset a;
+  for (std::uint16_t op : {model::kTriangleStrip, model::kTriangleFan}) {
+    model::SubMesh& sm = a.submeshes.emplace_back();
+    sm.material = op == model::kTriangleStrip ? "strip" : "fan";
+    sm.operation = op;
+    model::VertexData& vd = sm.geometry.emplace();
+    vd.vertex_count = 5;
+    vd.elements = {{0, model::kFloat3, model::kPosition, 0, 0}};
+    model::VertexBuffer& b = vd.buffers.emplace_back();
+    b.vertex_size = 12;
+    const float p[15] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0, 2, 0};
+    b.data.resize(sizeof p);
+    std::memcpy(b.data.data(), p, sizeof p);
+    sm.index.indices = {0, 1, 2, 3, 4};
+  }
+  Diagnostics diag;
+  m3::WriteOptions o;
+  o.axis_conversion = false;
+  std::vector<std::uint8_t> bytes = Must(m3::Write(a, o, diag));
+  EXPECT_TRUE(diag.Names("operation"));
+  m3::ReadOptions ro;
+  ro.axis_conversion = false;
+  model::Asset b = Must(m3::Read(bytes, diag, ro));
+  ASSERT_EQ(b.submeshes.size(), 2u);
+  auto strip = testing::Corners(b, 0), fan = testing::Corners(b, 1);
+  ASSERT_EQ(strip.size(), 9u);
+  ASSERT_EQ(fan.size(), 9u);
+  // Strip 0 1 2 3 4 -> (0 1 2) (2 1 3) (2 3 4); fan -> (0 1 2) (0 2 3) (0 3 4).
+  const float sx[9] = {0, 1, 0, 0, 1, 1, 0, 1, 0}, sy[9] = {0, 0, 1, 1, 0, 1, 1, 1, 2};
+  const float fx[9] = {0, 1, 0, 0, 0, 1, 0, 1, 0}, fy[9] = {0, 0, 1, 0, 1, 1, 0, 1, 2};
+  for (int i = 0; i < 9; ++i) {
+    EXPECT_EQ(strip[i].position[0], sx[i]) << i;
+    EXPECT_EQ(strip[i].position[1], sy[i]) << i;
+    EXPECT_EQ(fan[i].position[0], fx[i]) << i;
+    EXPECT_EQ(fan[i].position[1], fy[i]) << i;
   }
 }
 
