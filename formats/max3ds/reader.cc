@@ -375,8 +375,13 @@ Status Reader::ReadMain(const Chunk& c) {
 Status Reader::ReadMdata(const Chunk& c) {
   return Children(c.body(), c.end, "MDATA", [&](const Chunk& ch) -> Status {
     switch (ch.id) {
-      case MESH_VERSION:
-        return Status::Ok();  // 3 in every known file; M3D_VERSION is the one kept
+      case MESH_VERSION: {
+        // 3 in every known file and what the writer writes; M3D_VERSION is the one kept.
+        Body b(file_, ch);
+        std::uint32_t v = 0;
+        if (!b.cur().ReadU32(v) || v != 3) Skipped("scene_settings", ch.id);
+        return Status::Ok();
+      }
       case MASTER_SCALE: {
         Body b(file_, ch);
         Float32 v;
