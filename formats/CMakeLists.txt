@@ -9,6 +9,10 @@ add_library(meshpress_formats
   ogre_xml/reader.cc
   ogre_xml/text.cc
   ogre_xml/writer.cc
+  max3ds/chunk_ids.cc
+  max3ds/reader.cc
+  max3ds/smoothing.cc
+  max3ds/writer.cc
 )
 add_library(meshpress::formats ALIAS meshpress_formats)
 target_include_directories(meshpress_formats PUBLIC ${PROJECT_SOURCE_DIR})

@@ -57,5 +57,6 @@ run_fuzzer() {  # name seed-folder
 }
 run_fuzzer fuzz_ogre_binary ../shared/corpus/ogre
 run_fuzzer fuzz_ogre_xml tools/fuzz/seeds/ogre_xml
+run_fuzzer fuzz_max3ds ../shared/corpus/3ds
 
 step "all checks passed"

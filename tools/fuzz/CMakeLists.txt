@@ -8,3 +8,4 @@ endfunction()
 
 meshpress_fuzzer(fuzz_ogre_binary fuzz_ogre_binary.cc)
 meshpress_fuzzer(fuzz_ogre_xml fuzz_ogre_xml.cc)
+meshpress_fuzzer(fuzz_max3ds fuzz_max3ds.cc)
