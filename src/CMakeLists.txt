@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# meshpress::core: base, model (and later records, merge, diff). Knows no file format.
+# meshpress::core: base, model, records, merge (and later diff). Knows no file format.
 add_library(meshpress_core
   base/byte_io.cc
   base/file_io.cc
@@ -7,7 +7,16 @@ add_library(meshpress_core
   base/status.cc
   model/asset.cc
   model/vertex_format.cc
+  records/triangle_records.cc
+  merge/merge.cc
+  merge/triangulate.cc
 )
 add_library(meshpress::core ALIAS meshpress_core)
 target_include_directories(meshpress_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meshpress_core PRIVATE meshpress_warnings)
+
+# CGAL (header-only, with GMP/MPFR) is used by merge/triangulate.cc alone; no public header
+# includes it.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL REQUIRED)
+target_link_libraries(meshpress_core PRIVATE CGAL::CGAL)

@@ -4,6 +4,8 @@ add_executable(meshpress
   meshpress/cli.cc
   meshpress/cmd_convert.cc
   meshpress/cmd_info.cc
+  meshpress/cmd_optimize.cc
+  meshpress/cmd_records.cc
 )
 target_compile_definitions(meshpress PRIVATE MESHPRESS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(meshpress PRIVATE meshpress::formats meshpress::core meshpress_warnings

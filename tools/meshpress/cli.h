@@ -47,5 +47,7 @@ Status SaveAsset(const model::Asset& asset, const std::string& path,
 
 void AddConvertCommand(CLI::App& app, int& exit_code);
 void AddInfoCommand(CLI::App& app, int& exit_code);
+void AddRecordsCommand(CLI::App& app, int& exit_code);
+void AddOptimizeCommand(CLI::App& app, int& exit_code);
 
 }  // namespace meshpress::cli

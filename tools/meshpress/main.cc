@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   int exit_code = cli::kExitOk;
   cli::AddConvertCommand(app, exit_code);
   cli::AddInfoCommand(app, exit_code);
+  cli::AddRecordsCommand(app, exit_code);
+  cli::AddOptimizeCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,645 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The record-merging optimizer. Method (architecture.md steps 1-8, after the paper's records,
+// groups, shared-edge deletion and re-triangulation): regions come from src/records; per
+// region the boundary edges (edges without a partner in the region) are collected, interior
+// and collinear-through vertices are removed when every triangle touching the position, in
+// any submesh, is in a region that drops it too; attributes must be an affine function of the
+// projected position; the remaining vertices and boundary edges go to a constrained Delaunay
+// triangulation; the result is validated exactly (same directed boundary, same orientation,
+// no degenerate triangle, equal area, n + 2h - 2 triangles) or the region keeps its triangles.
+// A failed region pins its vertices, so neighbours are redone until nothing changes.
+#include "merge/merge.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "base/json.h"
+#include "merge/triangulate.h"
+#include "model/vertex_format.h"
+#include "records/triangle_records.h"
+
+namespace meshpress::merge {
+namespace {
+
+using Vec3 = std::array<double, 3>;
+using records::TriangleRecord;
+using records::TriangleRecordSet;
+
+int DominantAxis(const Vec3& n) {
+  double ax = std::fabs(n[0]), ay = std::fabs(n[1]), az = std::fabs(n[2]);
+  if (ax >= ay && ax >= az) return 0;
+  return ay >= az ? 1 : 2;
+}
+
+Point2 Project(const Vec3& p, int axis) { return {p[(axis + 1) % 3], p[(axis + 2) % 3]}; }
+
+double Area2(const Point2& a, const Point2& b, const Point2& c) {
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+struct BoundaryInfo {
+  std::uint32_t in_count = 0, out_count = 0;
+  std::uint32_t from = 0, to = 0;  // last in-neighbour / out-neighbour
+};
+
+struct RegionWork {
+  std::uint32_t submesh = 0, region = 0;
+  const std::vector<std::uint32_t>* records = nullptr;
+  int axis = 2;
+  int sign = 1;  // orientation of the region's triangles in the projection
+  std::unordered_map<std::uint32_t, std::uint32_t> vertex_at;  // position -> vertex
+  std::vector<std::uint32_t> positions;                        // distinct, sorted
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary;
+  std::unordered_map<std::uint32_t, BoundaryInfo> boundary_info;
+  std::int64_t chi = 0;
+  double deviation = 0;
+  bool failed = false;
+  std::string reason;
+  std::uint64_t lower_bound = 0;
+  std::uint64_t removal_signature = 0;
+  bool has_result = false;
+  std::vector<std::array<std::uint32_t, 3>> result;  // vertex indices
+};
+
+class Optimizer {
+ public:
+  Optimizer(model::Asset& asset, const MergeOptions& options, Diagnostics& diag)
+      : asset_(asset), options_(options), diag_(diag) {}
+
+  Result<MergeReport> Run();
+
+ private:
+  void Prepare(RegionWork& w);
+  // Empty when every attribute is affine over the plane; else the name of one that is not.
+  std::string CheckAffine(RegionWork& w);
+  void ComputeRemovable();
+  void Triangulate(RegionWork& w);
+  std::uint64_t LowerBound(const RegionWork& w, std::uint64_t* signature) const;
+  void Apply();
+  void Compact();
+  void Fail(RegionWork& w, std::string reason) {
+    w.failed = true;
+    w.reason = std::move(reason);
+  }
+
+  model::Asset& asset_;
+  MergeOptions options_;
+  Diagnostics& diag_;
+  records::AssetRecords rec_;
+  std::vector<RegionWork> work_;
+  std::vector<std::uint32_t> incident_total_, incident_active_;
+  std::vector<std::uint8_t> blocked_, removable_;
+  MergeReport report_;
+};
+
+void Optimizer::Prepare(RegionWork& w) {
+  const TriangleRecordSet& set = rec_.submeshes[w.submesh];
+  const records::GeometryRecords& g = rec_.geometries[set.target];
+  const auto& P = rec_.positions;
+  // Projection from the largest triangle (best conditioned), orientation from it exactly.
+  double best = -1;
+  std::uint32_t seed = (*w.records)[0];
+  for (std::uint32_t r : *w.records) {
+    const TriangleRecord& t = set.records[r];
+    Vec3 n = records::TriangleNormal(P[t.position[0]], P[t.position[1]], P[t.position[2]]);
+    double l = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    if (l > best) {
+      best = l;
+      seed = r;
+    }
+  }
+  {
+    const TriangleRecord& t = set.records[seed];
+    Vec3 n = records::TriangleNormal(P[t.position[0]], P[t.position[1]], P[t.position[2]]);
+    w.axis = DominantAxis(n);
+    w.sign = Orient2D(Project(P[t.position[0]], w.axis), Project(P[t.position[1]], w.axis),
+                      Project(P[t.position[2]], w.axis));
+    if (!options_.angle_degrees && !options_.distance) {
+      w.deviation = 0;
+    } else {
+      double len = std::sqrt(best);
+      const Vec3& a = P[t.position[0]];
+      for (std::uint32_t r : *w.records)
+        for (std::uint32_t p : set.records[r].position) {
+          const Vec3& q = P[p];
+          double d =
+              std::fabs((q[0] - a[0]) * n[0] + (q[1] - a[1]) * n[1] + (q[2] - a[2]) * n[2]) / len;
+          w.deviation = std::max(w.deviation, 2 * d);
+        }
+    }
+  }
+  if (w.sign == 0) return Fail(w, "degenerate seed triangle");
+  std::unordered_set<std::uint64_t> edges;
+  for (std::uint32_t r : *w.records) {
+    const TriangleRecord& t = set.records[r];
+    if (Orient2D(Project(P[t.position[0]], w.axis), Project(P[t.position[1]], w.axis),
+                 Project(P[t.position[2]], w.axis)) != w.sign)
+      return Fail(w, "a triangle is folded or degenerate in the region's projection");
+    for (std::uint32_t k = 0; k < 3; ++k) {
+      auto [it, added] = w.vertex_at.emplace(t.position[k], t.vertex[k]);
+      if (!added && it->second != t.vertex[k]) {
+        if (g.attributes[it->second] != g.attributes[t.vertex[k]])
+          return Fail(w, "attribute seam inside the region (one position, two attribute sets)");
+        it->second = std::min(it->second, t.vertex[k]);
+      }
+      std::uint64_t a = t.position[k], b = t.position[(k + 1) % 3];
+      edges.insert(std::min(a, b) << 32 | std::max(a, b));
+      std::int64_t nb = t.neighbour[k];
+      if (nb >= 0 && set.records[static_cast<std::size_t>(nb / 3)].region == t.region) continue;
+      w.boundary.push_back({t.position[k], t.position[(k + 1) % 3]});
+      BoundaryInfo& out = w.boundary_info[t.position[k]];
+      ++out.out_count;
+      out.to = t.position[(k + 1) % 3];
+      BoundaryInfo& in = w.boundary_info[t.position[(k + 1) % 3]];
+      ++in.in_count;
+      in.from = t.position[k];
+    }
+  }
+  for (const auto& [p, v] : w.vertex_at) w.positions.push_back(p);
+  std::sort(w.positions.begin(), w.positions.end());
+  w.chi = static_cast<std::int64_t>(w.positions.size()) - static_cast<std::int64_t>(edges.size()) +
+          static_cast<std::int64_t>(w.records->size());
+  std::string attribute = CheckAffine(w);
+  if (!attribute.empty())
+    return Fail(w, attribute + " is not an affine function of position over the plane");
+}
+
+std::string Optimizer::CheckAffine(RegionWork& w) {
+  const TriangleRecordSet& set = rec_.submeshes[w.submesh];
+  const model::VertexData* vd = asset_.TargetGeometry(set.target);
+  const model::VertexElement* pos = vd->FindElement(model::kPosition);
+  const auto& P = rec_.positions;
+  // A well-spread base triangle keeps the barycentric coordinates small.
+  std::uint32_t a = w.positions[0], b = a;
+  for (std::uint32_t p : w.positions) {
+    Point2 q = Project(P[p], w.axis), qa = Project(P[a], w.axis), qb = Project(P[b], w.axis);
+    if (q.x < qa.x || (q.x == qa.x && q.y < qa.y)) a = p;
+    if (q.x > qb.x || (q.x == qb.x && q.y > qb.y)) b = p;
+  }
+  std::uint32_t c = a;
+  double best = 0;
+  for (std::uint32_t p : w.positions) {
+    double ar =
+        std::fabs(Area2(Project(P[a], w.axis), Project(P[b], w.axis), Project(P[p], w.axis)));
+    if (ar > best) {
+      best = ar;
+      c = p;
+    }
+  }
+  if (best <= 0) return "POSITION";
+  Point2 A = Project(P[a], w.axis), B = Project(P[b], w.axis), C = Project(P[c], w.axis);
+  double det = Area2(A, B, C);
+  std::uint32_t va = w.vertex_at[a], vb = w.vertex_at[b], vc = w.vertex_at[c];
+  for (const model::VertexElement& e : vd->elements) {
+    if (&e == pos) continue;
+    int comps = model::TypeInfo(e.type).components;
+    bool constant = e.semantic == model::kBlendIndices || e.semantic == model::kBlendWeights;
+    std::array<double, 4> fa = model::DecodeElement(e.type, vd->ElementBytes(e, va));
+    std::array<double, 4> fb = model::DecodeElement(e.type, vd->ElementBytes(e, vb));
+    std::array<double, 4> fc = model::DecodeElement(e.type, vd->ElementBytes(e, vc));
+    std::vector<std::array<double, 4>> values;
+    values.reserve(w.positions.size());
+    double maxabs = 1;
+    for (std::uint32_t p : w.positions) {
+      values.push_back(model::DecodeElement(e.type, vd->ElementBytes(e, w.vertex_at[p])));
+      for (int k = 0; k < comps; ++k) maxabs = std::max(maxabs, std::fabs(values.back()[k]));
+    }
+    const double tol = 4.0 * std::numeric_limits<float>::epsilon() * maxabs;
+    for (std::size_t i = 0; i < w.positions.size(); ++i) {
+      Point2 q = Project(P[w.positions[i]], w.axis);
+      double la = Area2(q, B, C) / det, lb = Area2(A, q, C) / det, lc = Area2(A, B, q) / det;
+      for (int k = 0; k < comps; ++k) {
+        double f = values[i][k];
+        if (constant) {
+          if (std::memcmp(&f, &fa[k], sizeof f) != 0)
+            return std::string(model::SemanticName(e.semantic));
+          continue;
+        }
+        double pred = la * fa[k] + lb * fb[k] + lc * fc[k];
+        if (!(std::fabs(pred - f) <= tol)) {
+          if (std::getenv("MESHPRESS_DEBUG_AFFINE"))
+            std::fprintf(stderr, "affine: sem %d comp %d pred %.9g got %.9g tol %.3g n %zu\n",
+                         e.semantic, k, pred, f, tol, w.positions.size());
+          return std::string(model::SemanticName(e.semantic));
+        }
+      }
+    }
+  }
+  return {};
+}
+
+void Optimizer::ComputeRemovable() {
+  std::fill(incident_active_.begin(), incident_active_.end(), 0);
+  std::fill(blocked_.begin(), blocked_.end(), 0);
+  const auto& P = rec_.positions;
+  for (const RegionWork& w : work_) {
+    if (w.failed) continue;
+    const TriangleRecordSet& set = rec_.submeshes[w.submesh];
+    for (std::uint32_t r : *w.records)
+      for (std::uint32_t p : set.records[r].position) ++incident_active_[p];
+    for (const auto& [p, info] : w.boundary_info) {
+      bool through = info.in_count == 1 && info.out_count == 1;
+      if (through) {
+        Point2 u = Project(P[info.from], w.axis), m = Project(P[p], w.axis),
+               v = Project(P[info.to], w.axis);
+        through =
+            Orient2D(u, m, v) == 0 && (((u.x < m.x && m.x < v.x) || (v.x < m.x && m.x < u.x)) ||
+                                       ((u.y < m.y && m.y < v.y) || (v.y < m.y && m.y < u.y)));
+      }
+      if (!through) blocked_[p] = 1;
+    }
+  }
+  for (std::size_t p = 0; p < removable_.size(); ++p)
+    removable_[p] =
+        !blocked_[p] && incident_total_[p] > 0 && incident_total_[p] == incident_active_[p];
+}
+
+std::uint64_t Optimizer::LowerBound(const RegionWork& w, std::uint64_t* signature) const {
+  std::uint64_t removed = 0, removed_boundary = 0, sig = 0x12345;
+  for (std::uint32_t p : w.positions)
+    if (removable_[p]) {
+      ++removed;
+      if (w.boundary_info.count(p)) ++removed_boundary;
+      sig = (sig ^ p) * 0x100000001B3ull;
+    }
+  if (signature) *signature = removed ? sig : 0;
+  std::int64_t v = static_cast<std::int64_t>(w.positions.size() - removed);
+  std::int64_t b = static_cast<std::int64_t>(w.boundary.size() - removed_boundary);
+  return static_cast<std::uint64_t>(2 * v - b - 2 * w.chi);
+}
+
+void Optimizer::Triangulate(RegionWork& w) {
+  const TriangleRecordSet& set = rec_.submeshes[w.submesh];
+  const auto& P = rec_.positions;
+  std::unordered_map<std::uint32_t, std::uint32_t> local;
+  std::vector<Point2> points;
+  std::vector<std::uint32_t> global;
+  for (std::uint32_t p : w.positions) {
+    if (removable_[p]) continue;
+    local[p] = static_cast<std::uint32_t>(points.size());
+    points.push_back(Project(P[p], w.axis));
+    global.push_back(p);
+  }
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;
+  for (auto [a, b] : w.boundary) {
+    if (removable_[a]) continue;
+    std::size_t guard = 0;
+    while (removable_[b] && guard++ <= w.boundary.size()) b = w.boundary_info.at(b).to;
+    if (removable_[b]) return Fail(w, "a boundary loop lost all its vertices");
+    segments.push_back({local.at(a), local.at(b)});
+  }
+  w.has_result = false;
+  TriangulationResult tri = TriangulatePolygon(points, segments);
+  if (!tri.ok) return Fail(w, tri.error);
+  if (tri.triangles.size() != w.lower_bound)
+    return Fail(w, "triangulation has " + std::to_string(tri.triangles.size()) +
+                       " triangles, expected n + 2h - 2 = " + std::to_string(w.lower_bound));
+  if (tri.triangles.size() >= w.records->size())
+    return Fail(w, "no fewer triangles than the input");
+  // Orientation, degeneracy, directed boundary and area.
+  std::vector<std::uint64_t> want, got;
+  for (auto [a, b] : segments) want.push_back(std::uint64_t{a} << 32 | b);
+  std::unordered_set<std::uint64_t> directed;
+  double area_new = 0, area_old = 0;
+  for (auto& t : tri.triangles) {
+    if (w.sign < 0) std::swap(t[1], t[2]);
+    if (Orient2D(points[t[0]], points[t[1]], points[t[2]]) != w.sign)
+      return Fail(w, "a new triangle is degenerate or flipped");
+    area_new += std::fabs(Area2(points[t[0]], points[t[1]], points[t[2]]));
+    for (int k = 0; k < 3; ++k) directed.insert(std::uint64_t{t[k]} << 32 | t[(k + 1) % 3]);
+  }
+  for (std::uint64_t e : directed)
+    if (!directed.count((e << 32) | (e >> 32))) got.push_back(e);
+  std::sort(want.begin(), want.end());
+  std::sort(got.begin(), got.end());
+  if (want != got) return Fail(w, "the new triangles do not have the region's boundary");
+  for (std::uint32_t r : *w.records) {
+    const TriangleRecord& t = set.records[r];
+    area_old +=
+        std::fabs(Area2(Project(P[t.position[0]], w.axis), Project(P[t.position[1]], w.axis),
+                        Project(P[t.position[2]], w.axis)));
+  }
+  if (std::fabs(area_new - area_old) > 1e-9 * area_old)
+    return Fail(w, "area differs (overlapping triangles in the region)");
+  w.result.clear();
+  for (const auto& t : tri.triangles)
+    w.result.push_back(
+        {w.vertex_at.at(global[t[0]]), w.vertex_at.at(global[t[1]]), w.vertex_at.at(global[t[2]])});
+  w.has_result = true;
+}
+
+Result<MergeReport> Optimizer::Run() {
+  auto t0 = std::chrono::steady_clock::now();
+  model::AssetStats before = model::ComputeStats(asset_);
+  report_.triangles_before = before.triangles;
+  report_.vertices_before = before.vertices;
+  records::RecordOptions ro;
+  ro.angle_degrees = options_.angle_degrees;
+  ro.distance = options_.distance;
+  ASSIGN_OR_RETURN(rec_, records::BuildRecords(asset_, ro));
+  const std::size_t np = rec_.positions.size();
+  incident_total_.assign(np, 0);
+  incident_active_.assign(np, 0);
+  blocked_.assign(np, 0);
+  removable_.assign(np, 0);
+  // Every triangle of every submesh counts, whatever its operation.
+  for (std::uint32_t s = 0; s < asset_.submeshes.size(); ++s) {
+    const model::SubMesh& sm = asset_.submeshes[s];
+    const TriangleRecordSet& set = rec_.submeshes[s];
+    if (!set.skip_reason.empty()) {
+      std::uint16_t op = sm.operation_or_default();
+      if (op != model::kPointList && op != model::kLineList && op != model::kLineStrip)
+        report_.submeshes_skipped.push_back({s, set.skip_reason});
+      const records::GeometryRecords& g = rec_.geometries[set.target];
+      if (!g.present) continue;
+      for (const auto& t : records::SubmeshTriangles(sm, asset_))
+        for (std::uint32_t v : t)
+          if (v < g.position.size()) ++incident_total_[g.position[v]];
+      continue;
+    }
+    for (const TriangleRecord& r : set.records)
+      for (std::uint32_t p : r.position)
+        if (p < np) ++incident_total_[p];
+    for (std::uint32_t k = 0; k < set.regions.size(); ++k) {
+      RegionWork& w = work_.emplace_back();
+      w.submesh = s;
+      w.region = k;
+      w.records = &set.regions[k];
+    }
+  }
+  report_.regions = work_.size();
+  for (RegionWork& w : work_) Prepare(w);
+  for (int iteration = 0;; ++iteration) {
+    ComputeRemovable();
+    bool new_failure = false;
+    for (RegionWork& w : work_) {
+      if (w.failed) continue;
+      std::uint64_t sig = 0;
+      w.lower_bound = LowerBound(w, &sig);
+      if (sig == 0) {
+        w.has_result = false;
+        w.removal_signature = 0;
+        continue;
+      }
+      if (w.has_result && sig == w.removal_signature) continue;
+      w.removal_signature = sig;
+      Triangulate(w);
+      new_failure = new_failure || w.failed;
+    }
+    if (!new_failure) break;
+  }
+  // Report.
+  std::uint64_t in_regions = 0, lb = 0;
+  for (const RegionWork& w : work_) {
+    in_regions += w.records->size();
+    if (w.failed) {
+      report_.regions_skipped.push_back(
+          {w.submesh, w.region, static_cast<std::uint32_t>(w.records->size()), w.reason});
+      lb += w.lower_bound ? w.lower_bound : w.records->size();
+    } else if (w.has_result) {
+      ++report_.regions_merged;
+      lb += w.result.size();
+      report_.max_deviation = std::max(report_.max_deviation, w.deviation);
+    } else {
+      ++report_.regions_unchanged;
+      lb += w.records->size();
+    }
+  }
+  report_.lower_bound_triangles = before.triangles - in_regions + lb;
+  if (report_.regions_merged > 0) {
+    Apply();
+    Compact();
+  }
+  model::AssetStats after = model::ComputeStats(asset_);
+  report_.triangles_after = after.triangles;
+  report_.vertices_after = after.vertices;
+  report_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return report_;
+}
+
+void Optimizer::Apply() {
+  std::vector<std::vector<const RegionWork*>> by_submesh(asset_.submeshes.size());
+  for (const RegionWork& w : work_) {
+    if (by_submesh[w.submesh].empty())
+      by_submesh[w.submesh].resize(rec_.submeshes[w.submesh].regions.size(), nullptr);
+    if (w.has_result && !w.failed) by_submesh[w.submesh][w.region] = &w;
+  }
+  for (std::uint32_t s = 0; s < asset_.submeshes.size(); ++s) {
+    const auto& merged = by_submesh[s];
+    bool any = false;
+    for (const RegionWork* w : merged) any = any || w != nullptr;
+    if (!any) continue;
+    const TriangleRecordSet& set = rec_.submeshes[s];
+    model::SubMesh& sm = asset_.submeshes[s];
+    std::vector<std::uint32_t> out;
+    std::vector<std::uint8_t> emitted(merged.size(), 0);
+    const std::vector<std::uint32_t>& idx = sm.index.indices;
+    for (std::size_t r = 0; r < set.records.size(); ++r) {
+      std::int32_t region = set.records[r].region;
+      if (region >= 0 && merged[region]) {
+        if (!emitted[region]) {
+          emitted[region] = 1;
+          for (const auto& t : merged[region]->result) out.insert(out.end(), t.begin(), t.end());
+        }
+        continue;
+      }
+      out.insert(out.end(), idx.begin() + static_cast<std::ptrdiff_t>(3 * r),
+                 idx.begin() + static_cast<std::ptrdiff_t>(3 * r + 3));
+    }
+    // A trailing partial triangle (malformed input) is kept as stored.
+    out.insert(out.end(), idx.begin() + static_cast<std::ptrdiff_t>(3 * set.records.size()),
+               idx.end());
+    sm.index.indices = std::move(out);
+  }
+  if (asset_.edge_lists) {
+    asset_.edge_lists.reset();
+    diag_.Warn("edge_lists",
+               "edge lists dropped: the optimizer changed the triangles "
+               "(Ogre rebuilds them with Mesh::buildEdgeList)");
+  }
+}
+
+// Removes the vertices the merge left unused (those unused before stay) and remaps every
+// reference: indices, bone assignments, poses, morph keyframes, generated LOD levels.
+void Optimizer::Compact() {
+  auto box = [&](double lo[3], double hi[3], double& radius) {
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = INFINITY;
+      hi[k] = -INFINITY;
+    }
+    radius = 0;
+    for (std::size_t t = 0; t <= asset_.submeshes.size(); ++t) {
+      const model::VertexData* vd = asset_.TargetGeometry(static_cast<std::uint16_t>(t));
+      const model::VertexElement* pos = vd ? vd->FindElement(model::kPosition) : nullptr;
+      if (!pos || !rec_.geometries[t].present) continue;
+      for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
+        std::array<double, 4> p = model::DecodeElement(pos->type, vd->ElementBytes(*pos, v));
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min(lo[k], p[k]);
+          hi[k] = std::max(hi[k], p[k]);
+        }
+        radius = std::max(radius, std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]));
+      }
+    }
+  };
+  double lo0[3], hi0[3], r0;
+  box(lo0, hi0, r0);
+  bool drop_lod = false;
+  for (std::size_t t = 0; t <= asset_.submeshes.size(); ++t) {
+    model::VertexData* vd =
+        t == 0 ? (asset_.shared_geometry ? &*asset_.shared_geometry : nullptr)
+               : (asset_.submeshes[t - 1].geometry && !asset_.submeshes[t - 1].use_shared_vertices
+                      ? &*asset_.submeshes[t - 1].geometry
+                      : nullptr);
+    if (!vd || !rec_.geometries[t].present) continue;
+    std::vector<std::uint8_t> used_before(vd->vertex_count, 0), used_after(vd->vertex_count, 0);
+    std::vector<model::SubMesh*> users;
+    for (std::uint32_t s = 0; s < asset_.submeshes.size(); ++s) {
+      model::SubMesh& sm = asset_.submeshes[s];
+      if ((t == 0) != sm.use_shared_vertices || (t != 0 && s + 1 != t)) continue;
+      users.push_back(&sm);
+      for (std::uint32_t v : sm.index.indices)
+        if (v < vd->vertex_count) used_after[v] = 1;
+      const TriangleRecordSet& set = rec_.submeshes[s];
+      if (set.skip_reason.empty())
+        for (const TriangleRecord& r : set.records)
+          for (std::uint32_t v : r.vertex)
+            if (v < vd->vertex_count) used_before[v] = 1;
+    }
+    std::vector<std::uint32_t> remap(vd->vertex_count);
+    std::uint32_t kept = 0;
+    for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
+      bool removed = used_before[v] && !used_after[v];
+      remap[v] = removed ? 0xFFFFFFFFu : kept++;
+    }
+    if (kept == vd->vertex_count) continue;
+    for (model::VertexBuffer& b : vd->buffers) {
+      std::vector<std::uint8_t> data(std::size_t{kept} * b.vertex_size);
+      for (std::uint32_t v = 0; v < vd->vertex_count; ++v)
+        if (remap[v] != 0xFFFFFFFFu)
+          std::memcpy(data.data() + std::size_t{remap[v]} * b.vertex_size,
+                      b.data.data() + std::size_t{v} * b.vertex_size, b.vertex_size);
+      // Bytes beyond the vertices (if any) are kept as stored.
+      data.insert(data.end(),
+                  b.data.begin() +
+                      static_cast<std::ptrdiff_t>(std::size_t{vd->vertex_count} * b.vertex_size),
+                  b.data.end());
+      b.data = std::move(data);
+    }
+    const std::uint32_t old_count = vd->vertex_count;
+    vd->vertex_count = kept;
+    auto map = [&](std::uint32_t v) { return v < old_count ? remap[v] : v; };
+    for (model::SubMesh* sm : users)
+      for (std::uint32_t& v : sm->index.indices) v = map(v);
+    std::vector<model::BoneAssignment>& bas =
+        t == 0 ? asset_.shared_bone_assignments : asset_.submeshes[t - 1].bone_assignments;
+    std::vector<model::BoneAssignment> nb;
+    for (model::BoneAssignment ba : bas) {
+      std::uint32_t m = map(ba.vertex);
+      if (m == 0xFFFFFFFFu) continue;
+      ba.vertex = m;
+      nb.push_back(ba);
+    }
+    bas = std::move(nb);
+    if (asset_.poses)
+      for (model::Pose& pose : *asset_.poses)
+        if (pose.target == t)
+          for (model::PoseVertex& pv : pose.vertices) pv.index = map(pv.index);  // never removed
+    if (asset_.animations)
+      for (model::Animation& anim : *asset_.animations)
+        for (model::AnimationTrack& track : anim.tracks) {
+          if (track.target != t || track.type != 1) continue;
+          for (model::Keyframe& kf : track.keyframes) {
+            if (kf.kind != model::kMorphKeyframeChunk) continue;
+            std::size_t stride = kf.includes_normals.value_or(false) ? 6 : 3;
+            if (kf.morph.size() != stride * old_count) continue;
+            std::vector<Float32> m;
+            m.reserve(stride * kept);
+            for (std::uint32_t v = 0; v < old_count; ++v)
+              if (remap[v] != 0xFFFFFFFFu)
+                m.insert(m.end(), kf.morph.begin() + static_cast<std::ptrdiff_t>(stride * v),
+                         kf.morph.begin() + static_cast<std::ptrdiff_t>(stride * (v + 1)));
+            kf.morph = std::move(m);
+          }
+        }
+    if (asset_.lod)
+      for (model::LodLevel& level : asset_.lod->levels) {
+        if (level.manual) continue;
+        for (std::size_t s = 0; s < level.submeshes.size() && s < asset_.submeshes.size(); ++s) {
+          const model::SubMesh& sm = asset_.submeshes[s];
+          if ((t == 0) != sm.use_shared_vertices || (t != 0 && s + 1 != t)) continue;
+          for (std::uint32_t& v : level.submeshes[s].buffer.indices) {
+            v = map(v);
+            if (v == 0xFFFFFFFFu) drop_lod = true;
+          }
+        }
+      }
+  }
+  if (drop_lod) {
+    asset_.lod.reset();
+    diag_.Warn("lod", "generated LOD levels dropped: they used vertices the optimizer removed");
+  }
+  double lo1[3], hi1[3], r1;
+  box(lo1, hi1, r1);
+  bool same = r0 == r1;
+  for (int k = 0; k < 3; ++k) same = same && lo0[k] == lo1[k] && hi0[k] == hi1[k];
+  if (asset_.bounds && !same) {
+    for (int k = 0; k < 3; ++k) {
+      asset_.bounds->min[k] = static_cast<float>(lo1[k]);
+      asset_.bounds->max[k] = static_cast<float>(hi1[k]);
+    }
+    asset_.bounds->radius = static_cast<float>(r1);
+    diag_.Note("bounds", "bounds recomputed from the optimized vertices");
+  }
+}
+
+}  // namespace
+
+Result<MergeReport> Optimize(model::Asset& asset, const MergeOptions& options, Diagnostics& diag) {
+  Optimizer opt(asset, options, diag);
+  return opt.Run();
+}
+
+std::string ReportJson(const MergeReport& r) {
+  JsonWriter j;
+  j.BeginObject();
+  j.UInt("triangles_before", r.triangles_before);
+  j.UInt("triangles_after", r.triangles_after);
+  j.UInt("vertices_before", r.vertices_before);
+  j.UInt("vertices_after", r.vertices_after);
+  j.UInt("lower_bound_triangles", r.lower_bound_triangles);
+  j.UInt("regions", r.regions);
+  j.UInt("regions_merged", r.regions_merged);
+  j.UInt("regions_unchanged", r.regions_unchanged);
+  j.BeginArray("regions_skipped");
+  for (const SkippedRegion& s : r.regions_skipped) {
+    j.BeginObject();
+    j.UInt("submesh", s.submesh);
+    j.UInt("region", s.region);
+    j.UInt("triangles", s.triangles);
+    j.String("reason", s.reason);
+    j.EndObject();
+  }
+  j.EndArray();
+  j.BeginArray("submeshes_skipped");
+  for (const SkippedSubmesh& s : r.submeshes_skipped) {
+    j.BeginObject();
+    j.UInt("submesh", s.submesh);
+    j.String("reason", s.reason);
+    j.EndObject();
+  }
+  j.EndArray();
+  j.Double("max_deviation", r.max_deviation);
+  j.Double("seconds", r.seconds);
+  j.EndObject();
+  return j.str() + "\n";
+}
+
+}  // namespace meshpress::merge

@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// CGAL behind a small interface: exact orientation predicates and the constrained Delaunay
+// triangulation of one planar region (architecture.md, merge step 6). Points are the input's
+// own coordinates with the dominant normal axis dropped, so only predicates are evaluated and
+// Exact_predicates_inexact_constructions_kernel is exact for us: the triangulation never
+// constructs a point (intersecting constraints are refused, not split).
+#include "merge/triangulate.h"
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wpedantic"
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#pragma GCC diagnostic pop
+
+#include <exception>
+#include <list>
+
+namespace meshpress::merge {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+struct FaceInfo {
+  int nesting = -1;
+};
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, K>;
+using Fbb = CGAL::Triangulation_face_base_with_info_2<FaceInfo, K>;
+using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fbb>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using Itag = CGAL::No_constraint_intersection_tag;
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, Itag>;
+
+// Flood fill from `start` over non-constrained edges, giving `level`; constrained edges lead
+// to the next level (CGAL's polygon_triangulation example).
+void MarkDomains(Cdt& cdt, Cdt::Face_handle start, int level, std::list<Cdt::Edge>& border) {
+  if (start->info().nesting != -1) return;
+  std::list<Cdt::Face_handle> queue;
+  queue.push_back(start);
+  while (!queue.empty()) {
+    Cdt::Face_handle fh = queue.front();
+    queue.pop_front();
+    if (fh->info().nesting != -1) continue;
+    fh->info().nesting = level;
+    for (int i = 0; i < 3; ++i) {
+      Cdt::Edge e(fh, i);
+      Cdt::Face_handle n = fh->neighbor(i);
+      if (n->info().nesting != -1) continue;
+      if (cdt.is_constrained(e))
+        border.push_back(e);
+      else
+        queue.push_back(n);
+    }
+  }
+}
+
+}  // namespace
+
+int Orient2D(const Point2& a, const Point2& b, const Point2& c) {
+  return static_cast<int>(
+      CGAL::orientation(K::Point_2(a.x, a.y), K::Point_2(b.x, b.y), K::Point_2(c.x, c.y)));
+}
+
+int Orient3D(const std::array<double, 3>& a, const std::array<double, 3>& b,
+             const std::array<double, 3>& c, const std::array<double, 3>& d) {
+  return static_cast<int>(
+      CGAL::orientation(K::Point_3(a[0], a[1], a[2]), K::Point_3(b[0], b[1], b[2]),
+                        K::Point_3(c[0], c[1], c[2]), K::Point_3(d[0], d[1], d[2])));
+}
+
+TriangulationResult TriangulatePolygon(
+    const std::vector<Point2>& points,
+    const std::vector<std::pair<std::uint32_t, std::uint32_t>>& segments) {
+  TriangulationResult result;
+  try {
+    Cdt cdt;
+    std::vector<Cdt::Vertex_handle> handles;
+    handles.reserve(points.size());
+    for (std::uint32_t i = 0; i < points.size(); ++i) {
+      Cdt::Vertex_handle v = cdt.insert(K::Point_2(points[i].x, points[i].y));
+      v->info() = i;
+      handles.push_back(v);
+    }
+    if (cdt.number_of_vertices() != points.size()) {
+      result.error = "two boundary vertices project to the same point";
+      return result;
+    }
+    for (const auto& [a, b] : segments) cdt.insert_constraint(handles[a], handles[b]);
+    if (cdt.number_of_vertices() != points.size()) {
+      result.error = "boundary edges cross";
+      return result;
+    }
+    // A constraint through another vertex is split there: then the boundary is not simple.
+    std::size_t constrained = 0;
+    for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e)
+      if (cdt.is_constrained(*e)) ++constrained;
+    if (constrained != segments.size()) {
+      result.error = "a boundary edge passes through another boundary vertex";
+      return result;
+    }
+    for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
+    std::list<Cdt::Edge> border;
+    MarkDomains(cdt, cdt.infinite_face(), 0, border);
+    while (!border.empty()) {
+      Cdt::Edge e = border.front();
+      border.pop_front();
+      Cdt::Face_handle n = e.first->neighbor(e.second);
+      if (n->info().nesting == -1) MarkDomains(cdt, n, e.first->info().nesting + 1, border);
+    }
+    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+      if (f->info().nesting % 2 != 1) continue;
+      result.triangles.push_back(
+          {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+    }
+    result.ok = true;
+  } catch (const std::exception& e) {
+    result.triangles.clear();
+    result.error = std::string("triangulation failed: ") + e.what();
+  } catch (...) {
+    result.triangles.clear();
+    result.error = "triangulation failed";
+  }
+  return result;
+}
+
+}  // namespace meshpress::merge

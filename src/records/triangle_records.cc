@@ -1,0 +1,418 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Records, groups and regions. Method: weld positions by their exact decoded values, match
+// edges by sorting (position pair, record edge) keys, test each matched pair for the merge
+// conditions, and flood-fill (union-find in exact mode; seed-plane growth with tolerances).
+#include "records/triangle_records.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <numbers>
+#include <numeric>
+#include <unordered_map>
+
+#include "merge/triangulate.h"
+#include "model/vertex_format.h"
+
+namespace meshpress::records {
+namespace {
+
+using Vec3 = std::array<double, 3>;
+
+struct KeyHash {
+  std::size_t operator()(const std::array<std::uint64_t, 3>& k) const {
+    std::uint64_t h = k[0] * 0x9E3779B97F4A7C15ull;
+    h ^= k[1] + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
+    h ^= k[2] + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
+    return static_cast<std::size_t>(h);
+  }
+};
+
+std::uint64_t Bits(double d) { return std::bit_cast<std::uint64_t>(d == 0 ? 0.0 : d); }
+
+// Which corners of `target` move in a pose or a morph keyframe.
+void MarkMoving(const model::Asset& asset, std::uint16_t target, const model::VertexData& vd,
+                const std::vector<Vec3>& base, std::vector<std::uint8_t>& moves) {
+  if (asset.poses)
+    for (const model::Pose& pose : *asset.poses) {
+      if (pose.target != target) continue;
+      for (const model::PoseVertex& pv : pose.vertices)
+        if (pv.index < moves.size()) moves[pv.index] = 1;
+    }
+  if (!asset.animations) return;
+  const model::VertexElement* normal = vd.FindElement(model::kNormal);
+  for (const model::Animation& anim : *asset.animations)
+    for (const model::AnimationTrack& track : anim.tracks) {
+      if (track.target != target || track.type != 1) continue;
+      for (const model::Keyframe& kf : track.keyframes) {
+        if (kf.kind != model::kMorphKeyframeChunk) continue;
+        std::size_t stride = kf.includes_normals.value_or(false) ? 6 : 3;
+        if (kf.morph.size() != stride * vd.vertex_count) {
+          std::fill(moves.begin(), moves.end(), 1);  // cannot tell: freeze all
+          return;
+        }
+        for (std::uint32_t v = 0; v < vd.vertex_count; ++v) {
+          const Float32* m = &kf.morph[stride * v];
+          bool moved = false;
+          for (int k = 0; k < 3; ++k)
+            moved = moved || static_cast<double>(m[k].value) != base[v][k];
+          if (stride == 6) {
+            std::array<double, 4> n{};
+            if (normal) n = model::DecodeElement(normal->type, vd.ElementBytes(*normal, v));
+            for (int k = 0; k < 3; ++k)
+              moved = moved || static_cast<double>(m[3 + k].value) != n[k];
+          }
+          if (moved) moves[v] = 1;
+        }
+      }
+    }
+}
+
+struct UnionFind {
+  std::vector<std::uint32_t> parent;
+  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  std::uint32_t Find(std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void Unite(std::uint32_t a, std::uint32_t b) {
+    a = Find(a);
+    b = Find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+int DominantAxis(const Vec3& n) {
+  double ax = std::fabs(n[0]), ay = std::fabs(n[1]), az = std::fabs(n[2]);
+  if (ax >= ay && ax >= az) return 0;
+  return ay >= az ? 1 : 2;
+}
+
+merge::Point2 Project(const Vec3& p, int axis) { return {p[(axis + 1) % 3], p[(axis + 2) % 3]}; }
+
+}  // namespace
+
+Vec3 TriangleNormal(const Vec3& a, const Vec3& b, const Vec3& c) {
+  Vec3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  return {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+}
+
+std::vector<std::array<std::uint32_t, 3>> SubmeshTriangles(const model::SubMesh& sm,
+                                                           const model::Asset& asset) {
+  std::vector<std::array<std::uint32_t, 3>> out;
+  const model::VertexData* vd = asset.GeometryOf(sm);
+  std::vector<std::uint32_t> seq = sm.index.indices;
+  if (seq.empty() && vd) {
+    seq.resize(vd->vertex_count);
+    std::iota(seq.begin(), seq.end(), 0u);
+  }
+  switch (sm.operation_or_default()) {
+    case model::kTriangleList:
+      for (std::size_t i = 0; i + 2 < seq.size(); i += 3)
+        out.push_back({seq[i], seq[i + 1], seq[i + 2]});
+      break;
+    case model::kTriangleStrip:
+      for (std::size_t i = 0; i + 2 < seq.size(); ++i) {
+        if (i % 2 == 0)
+          out.push_back({seq[i], seq[i + 1], seq[i + 2]});
+        else
+          out.push_back({seq[i + 1], seq[i], seq[i + 2]});
+      }
+      break;
+    case model::kTriangleFan:
+      for (std::size_t i = 1; i + 1 < seq.size(); ++i) out.push_back({seq[0], seq[i], seq[i + 1]});
+      break;
+    default:
+      break;
+  }
+  return out;
+}
+
+Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions& options) {
+  AssetRecords out;
+  std::unordered_map<std::array<std::uint64_t, 3>, std::uint32_t, KeyHash> welded;
+  std::unordered_map<std::string, std::uint32_t> classes;
+  std::map<std::vector<std::pair<std::uint16_t, std::uint32_t>>, std::uint32_t> skins;
+  out.geometries.resize(asset.submeshes.size() + 1);
+  for (std::size_t t = 0; t < out.geometries.size(); ++t) {
+    const model::VertexData* vd = asset.TargetGeometry(static_cast<std::uint16_t>(t));
+    if (vd == nullptr) continue;
+    const model::VertexElement* pos = vd->FindElement(model::kPosition);
+    if (pos == nullptr) continue;
+    bool complete = true;
+    for (const model::VertexElement& e : vd->elements) {
+      const model::VertexBuffer* b = vd->FindBuffer(e.source);
+      if (!model::TypeInfo(e.type).known() || b == nullptr ||
+          b->data.size() < std::size_t{b->vertex_size} * vd->vertex_count ||
+          e.offset + model::TypeInfo(e.type).size > b->vertex_size)
+        complete = false;
+    }
+    if (!complete) continue;
+    GeometryRecords& g = out.geometries[t];
+    g.present = true;
+    g.position.resize(vd->vertex_count);
+    g.attributes.resize(vd->vertex_count);
+    g.skin.assign(vd->vertex_count, 0);
+    g.moves.assign(vd->vertex_count, 0);
+    // Skins: sorted (bone, weight bits) per vertex.
+    const std::vector<model::BoneAssignment>& bas =
+        t == 0 ? asset.shared_bone_assignments : asset.submeshes[t - 1].bone_assignments;
+    if (!bas.empty()) {
+      std::vector<std::vector<std::pair<std::uint16_t, std::uint32_t>>> per(vd->vertex_count);
+      for (const model::BoneAssignment& ba : bas)
+        if (ba.vertex < vd->vertex_count) per[ba.vertex].push_back({ba.bone, ba.weight.bits()});
+      for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
+        if (per[v].empty()) continue;
+        std::sort(per[v].begin(), per[v].end());
+        auto [it, added] = skins.emplace(per[v], static_cast<std::uint32_t>(skins.size() + 1));
+        g.skin[v] = it->second;
+      }
+    }
+    std::vector<Vec3> base(vd->vertex_count);
+    std::string key;
+    for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
+      std::array<double, 4> p = model::DecodeElement(pos->type, vd->ElementBytes(*pos, v));
+      base[v] = {p[0], p[1], p[2]};
+      auto [it, added] =
+          welded.emplace(std::array<std::uint64_t, 3>{Bits(p[0]), Bits(p[1]), Bits(p[2])},
+                         static_cast<std::uint32_t>(out.positions.size()));
+      if (added) out.positions.push_back(base[v]);
+      g.position[v] = it->second;
+      key.clear();
+      for (const model::VertexElement& e : vd->elements) {
+        if (&e == pos) continue;
+        const std::uint8_t* bytes = vd->ElementBytes(e, v);
+        key.append(reinterpret_cast<const char*>(bytes), model::TypeInfo(e.type).size);
+      }
+      key.append(reinterpret_cast<const char*>(&g.skin[v]), sizeof(std::uint32_t));
+      auto [cit, cadded] = classes.emplace(key, static_cast<std::uint32_t>(classes.size()));
+      g.attributes[v] = cit->second;
+    }
+    MarkMoving(asset, static_cast<std::uint16_t>(t), *vd, base, g.moves);
+  }
+
+  const double cos_limit = std::cos(options.angle_degrees * std::numbers::pi / 180.0);
+  for (std::uint32_t s = 0; s < asset.submeshes.size(); ++s) {
+    const model::SubMesh& sm = asset.submeshes[s];
+    TriangleRecordSet& set = out.submeshes.emplace_back();
+    set.submesh = s;
+    set.target = sm.use_shared_vertices ? 0 : static_cast<std::uint16_t>(s + 1);
+    const GeometryRecords& g = out.geometries[set.target];
+    if (sm.operation_or_default() != model::kTriangleList)
+      set.skip_reason = "operation " + model::OperationName(sm.operation_or_default()) +
+                        " is not a triangle list";
+    else if (!g.present)
+      set.skip_reason = "geometry without a readable position element";
+    else if (sm.index.indices.empty())
+      set.skip_reason = "no index buffer";
+    else if (!sm.smoothing_groups.empty() || !sm.face_flags.empty())
+      set.skip_reason = "per-face 3DS smoothing groups / flags";
+    if (!set.skip_reason.empty()) continue;
+    const std::vector<std::uint32_t>& idx = sm.index.indices;
+    const std::size_t n = idx.size() / 3;
+    set.records.resize(n);
+    for (std::size_t r = 0; r < n; ++r) {
+      TriangleRecord& rec = set.records[r];
+      bool valid = true;
+      for (int k = 0; k < 3; ++k) {
+        rec.vertex[k] = idx[3 * r + k];
+        if (rec.vertex[k] >= g.position.size()) {
+          valid = false;
+          rec.position[k] = 0xFFFFFFFFu;
+        } else {
+          rec.position[k] = g.position[rec.vertex[k]];
+          if (g.moves[rec.vertex[k]]) valid = false;
+        }
+      }
+      if (valid) {
+        const Vec3 &a = out.positions[rec.position[0]], &b = out.positions[rec.position[1]],
+                   &c = out.positions[rec.position[2]];
+        Vec3 nrm = TriangleNormal(a, b, c);
+        int axis = DominantAxis(nrm);
+        valid = merge::Orient2D(Project(a, axis), Project(b, axis), Project(c, axis)) != 0;
+        valid = valid && g.skin[rec.vertex[0]] == g.skin[rec.vertex[1]] &&
+                g.skin[rec.vertex[0]] == g.skin[rec.vertex[2]];
+      }
+      rec.eligible = valid;
+    }
+    // Edge matching by sorting (undirected position pair, record edge).
+    struct EdgeKey {
+      std::uint64_t key;
+      std::uint32_t rec_edge;
+    };
+    std::vector<EdgeKey> keys;
+    keys.reserve(3 * n);
+    for (std::uint32_t r = 0; r < n; ++r) {
+      if (!set.records[r].eligible) continue;
+      for (std::uint32_t e = 0; e < 3; ++e) {
+        std::uint64_t a = set.records[r].position[e], b = set.records[r].position[(e + 1) % 3];
+        keys.push_back({std::min(a, b) << 32 | std::max(a, b), 3 * r + e});
+      }
+    }
+    std::sort(keys.begin(), keys.end(), [](const EdgeKey& x, const EdgeKey& y) {
+      return x.key != y.key ? x.key < y.key : x.rec_edge < y.rec_edge;
+    });
+    for (std::size_t i = 0; i < keys.size();) {
+      std::size_t j = i;
+      while (j < keys.size() && keys[j].key == keys[i].key) ++j;
+      if (j - i == 2) {
+        std::uint32_t x = keys[i].rec_edge, y = keys[i + 1].rec_edge;
+        TriangleRecord &rx = set.records[x / 3], &ry = set.records[y / 3];
+        // Opposite directions: x goes P->Q, y goes Q->P.
+        if (rx.position[x % 3] == ry.position[(y % 3 + 1) % 3] && x / 3 != y / 3) {
+          rx.neighbour[x % 3] = y;
+          ry.neighbour[y % 3] = x;
+        }
+      }
+      i = j;
+    }
+    // Merge conditions per matched pair.
+    for (std::uint32_t r = 0; r < n; ++r) {
+      TriangleRecord& rx = set.records[r];
+      for (std::uint32_t e = 0; e < 3; ++e) {
+        if (rx.neighbour[e] < 0) continue;
+        std::uint32_t y = static_cast<std::uint32_t>(rx.neighbour[e]);
+        if (y / 3 < r) {
+          rx.mergeable[e] = set.records[y / 3].mergeable[y % 3];
+          continue;
+        }
+        const TriangleRecord& ry = set.records[y / 3];
+        std::uint32_t f = y % 3;
+        // Attributes continuous: same class at both ends (x's corner e sits where y's f+1).
+        bool ok = g.attributes[rx.vertex[e]] == g.attributes[ry.vertex[(f + 1) % 3]] &&
+                  g.attributes[rx.vertex[(e + 1) % 3]] == g.attributes[ry.vertex[f]] &&
+                  g.skin[rx.vertex[0]] == g.skin[ry.vertex[0]];
+        if (ok) {
+          const Vec3& p = out.positions[rx.position[e]];
+          const Vec3& q = out.positions[rx.position[(e + 1) % 3]];
+          const Vec3& c = out.positions[rx.position[(e + 2) % 3]];
+          const Vec3& d = out.positions[ry.position[(f + 2) % 3]];
+          Vec3 nx = TriangleNormal(p, q, c);
+          int axis = DominantAxis(nx);
+          if (options.exact()) {
+            ok = merge::Orient3D(p, q, c, d) == 0;
+          } else {
+            Vec3 ny = TriangleNormal(q, p, d);
+            double lx = std::sqrt(nx[0] * nx[0] + nx[1] * nx[1] + nx[2] * nx[2]);
+            double ly = std::sqrt(ny[0] * ny[0] + ny[1] * ny[1] + ny[2] * ny[2]);
+            double cosang = (nx[0] * ny[0] + nx[1] * ny[1] + nx[2] * ny[2]) / (lx * ly);
+            ok = cosang >= cos_limit - 1e-15;
+          }
+          // Same facing: c and d on opposite sides of P->Q in the plane.
+          ok = ok && merge::Orient2D(Project(p, axis), Project(q, axis), Project(c, axis)) *
+                             merge::Orient2D(Project(p, axis), Project(q, axis), Project(d, axis)) <
+                         0;
+        }
+        rx.mergeable[e] = ok;
+      }
+    }
+    // Regions.
+    std::vector<std::int64_t> root(n, -1);
+    if (options.exact()) {
+      UnionFind uf(n);
+      for (std::uint32_t r = 0; r < n; ++r)
+        for (std::uint32_t e = 0; e < 3; ++e)
+          if (set.records[r].mergeable[e])
+            uf.Unite(r, static_cast<std::uint32_t>(set.records[r].neighbour[e] / 3));
+      for (std::uint32_t r = 0; r < n; ++r) root[r] = uf.Find(r);
+    } else {
+      // Grow from seeds against the seed's plane so that deviations cannot accumulate.
+      std::vector<std::uint32_t> stack;
+      for (std::uint32_t seed = 0; seed < n; ++seed) {
+        if (root[seed] >= 0) continue;
+        root[seed] = seed;
+        const TriangleRecord& sr = set.records[seed];
+        if (!sr.eligible) continue;
+        const Vec3& a = out.positions[sr.position[0]];
+        Vec3 nn = TriangleNormal(a, out.positions[sr.position[1]], out.positions[sr.position[2]]);
+        double len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+        for (double& c : nn) c /= len;
+        stack.assign(1, seed);
+        while (!stack.empty()) {
+          std::uint32_t r = stack.back();
+          stack.pop_back();
+          for (std::uint32_t e = 0; e < 3; ++e) {
+            if (!set.records[r].mergeable[e]) continue;
+            std::uint32_t y = static_cast<std::uint32_t>(set.records[r].neighbour[e] / 3);
+            if (root[y] >= 0) continue;
+            const TriangleRecord& ry = set.records[y];
+            Vec3 ny = TriangleNormal(out.positions[ry.position[0]], out.positions[ry.position[1]],
+                                     out.positions[ry.position[2]]);
+            double ly = std::sqrt(ny[0] * ny[0] + ny[1] * ny[1] + ny[2] * ny[2]);
+            bool ok = (nn[0] * ny[0] + nn[1] * ny[1] + nn[2] * ny[2]) / ly >= cos_limit - 1e-15;
+            for (int k = 0; k < 3 && ok; ++k) {
+              const Vec3& p = out.positions[ry.position[k]];
+              double dist =
+                  std::fabs((p[0] - a[0]) * nn[0] + (p[1] - a[1]) * nn[1] + (p[2] - a[2]) * nn[2]);
+              ok = dist <= options.distance;
+            }
+            if (!ok) continue;
+            root[y] = seed;
+            stack.push_back(y);
+          }
+        }
+      }
+    }
+    std::vector<std::uint32_t> size(n, 0);
+    for (std::uint32_t r = 0; r < n; ++r) ++size[root[r]];
+    std::vector<std::int32_t> region_of_root(n, -1);
+    for (std::uint32_t r = 0; r < n; ++r) {
+      std::uint32_t rt = static_cast<std::uint32_t>(root[r]);
+      if (size[rt] < 2) {
+        set.group1.push_back(r);
+        continue;
+      }
+      if (region_of_root[rt] < 0) {
+        region_of_root[rt] = static_cast<std::int32_t>(set.regions.size());
+        set.regions.emplace_back();
+      }
+      set.records[r].region = region_of_root[rt];
+      set.regions[region_of_root[rt]].push_back(r);
+      set.group2.push_back(r);
+    }
+    // In tolerance mode a neighbour may be mergeable yet in another region: not an interior
+    // edge then.
+    for (TriangleRecord& rec : set.records)
+      for (std::uint32_t e = 0; e < 3; ++e)
+        if (rec.mergeable[e] &&
+            set.records[static_cast<std::size_t>(rec.neighbour[e] / 3)].region != rec.region)
+          rec.mergeable[e] = false;
+  }
+  return out;
+}
+
+std::vector<std::vector<std::uint32_t>> BoundaryLoops(const TriangleRecordSet& set,
+                                                      std::uint32_t region) {
+  std::unordered_multimap<std::uint32_t, std::uint32_t> next;
+  for (std::uint32_t r : set.regions[region]) {
+    const TriangleRecord& rec = set.records[r];
+    for (std::uint32_t e = 0; e < 3; ++e) {
+      std::int64_t nb = rec.neighbour[e];
+      if (nb >= 0 && set.records[static_cast<std::size_t>(nb / 3)].region == rec.region) continue;
+      next.emplace(rec.position[e], rec.position[(e + 1) % 3]);
+    }
+  }
+  std::vector<std::vector<std::uint32_t>> loops;
+  while (!next.empty()) {
+    auto it = next.begin();
+    std::uint32_t start = it->first;
+    std::vector<std::uint32_t> loop{start};
+    std::uint32_t cur = it->second;
+    next.erase(it);
+    while (cur != start) {
+      loop.push_back(cur);
+      auto nit = next.find(cur);
+      if (nit == next.end()) break;  // open chain (cannot happen for a closed region)
+      cur = nit->second;
+      next.erase(nit);
+    }
+    loops.push_back(std::move(loop));
+  }
+  std::sort(loops.begin(), loops.end(),
+            [](const auto& a, const auto& b) { return a.size() > b.size(); });
+  return loops;
+}
+
+}  // namespace meshpress::records

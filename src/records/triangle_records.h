@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The paper's records (JL_triangle), groups (JL_group1, JL_group2) and regions: which
+// triangles of a submesh may be merged with which (architecture.md, merge steps 1-2).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "base/status.h"
+#include "model/asset.h"
+
+namespace meshpress::records {
+
+// When two neighbouring triangles are "on the same plane". Both zero (the default): exactly
+// coplanar (an exact orientation test on the stored coordinates). Otherwise a region grows
+// from a seed triangle while every added triangle's normal is within `angle_degrees` of the
+// seed's and its corners are within `distance` (model units) of the seed's plane.
+struct RecordOptions {
+  double angle_degrees = 0;
+  double distance = 0;
+  bool exact() const { return angle_degrees <= 0 && distance <= 0; }
+};
+
+// Per vertex of one geometry (the shared one or a submesh's own).
+struct GeometryRecords {
+  bool present = false;
+  std::vector<std::uint32_t> position;    // welded position id (asset-wide)
+  std::vector<std::uint32_t> attributes;  // equal ids: identical bytes of every element but
+                                          // the position, and identical bone assignments
+  std::vector<std::uint32_t> skin;        // bone-assignment set id, 0 = none
+  std::vector<std::uint8_t> moves;        // 1 when a pose or a morph keyframe moves it
+};
+
+// One JL_triangle: three corners, three edges (corner e to corner e+1), keyed by welded
+// position so that duplicated vertices still share edges.
+struct TriangleRecord {
+  std::array<std::uint32_t, 3> vertex{};    // indices into the submesh's geometry
+  std::array<std::uint32_t, 3> position{};  // welded position ids
+  std::int32_t region = -1;                 // -1: JL_group1; else the JL_group2 region id
+  bool eligible = false;                    // non-degenerate, no moving corner
+  // Neighbour across edge e as record * 3 + its edge, or -1 (open, non-manifold, or
+  // inconsistently oriented).
+  std::array<std::int64_t, 3> neighbour{-1, -1, -1};
+  std::array<bool, 3> mergeable{};  // the neighbour across edge e may join the same region
+};
+
+struct TriangleRecordSet {
+  std::uint32_t submesh = 0;
+  std::uint16_t target = 0;  // 0 = shared geometry, k = submesh k-1
+  // Empty when the submesh takes part; otherwise why it does not (strips, fans, points...).
+  std::string skip_reason;
+  std::vector<TriangleRecord> records;
+  std::vector<std::uint32_t> group1;                // JL_group1: no mergeable neighbour
+  std::vector<std::uint32_t> group2;                // JL_group2: in a region of two or more
+  std::vector<std::vector<std::uint32_t>> regions;  // region id -> its records
+};
+
+struct AssetRecords {
+  std::vector<std::array<double, 3>> positions;  // welded positions
+  std::vector<GeometryRecords> geometries;       // by target (0 shared, k submesh k-1)
+  std::vector<TriangleRecordSet> submeshes;
+};
+
+// Builds the records of every submesh of `asset`. Cost O(t log t) for t triangles.
+Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions& options = {});
+
+// The boundary of region `region` of `set`: closed loops of welded position ids, each loop
+// in the triangles' winding (the outer loop and its holes wind opposite ways in the plane).
+std::vector<std::vector<std::uint32_t>> BoundaryLoops(const TriangleRecordSet& set,
+                                                      std::uint32_t region);
+
+// Faces of a submesh as index triples: lists, strips (alternating winding) and fans,
+// indexed or not. Empty for points and lines.
+std::vector<std::array<std::uint32_t, 3>> SubmeshTriangles(const model::SubMesh& sm,
+                                                           const model::Asset& asset);
+
+// The double-precision normal (b - a) x (c - a), not normalised.
+std::array<double, 3> TriangleNormal(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                                     const std::array<double, 3>& c);
+
+}  // namespace meshpress::records

@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `meshpress optimize IN OUT [--report FILE.json]`: the lossless coplanar merge.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+
+#include "base/file_io.h"
+#include "cli.h"
+#include "merge/merge.h"
+
+namespace meshpress::cli {
+
+void AddOptimizeCommand(CLI::App& app, int& exit_code) {
+  struct Args {
+    std::string in, out, report;
+    double angle = 0, distance = 0;
+    bool strict = false;
+    InputOptions input;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "optimize", "Merge coplanar triangles losslessly into the fewest triangles");
+  cmd->add_option("IN", args->in, "Input file")->required();
+  cmd->add_option("OUT", args->out, "Output file (format from its extension)")->required();
+  cmd->add_option("--report", args->report, "Write the JSON report to this file");
+  cmd->add_option("--angle", args->angle,
+                  "Merge near-planar faces: normal angle tolerance in degrees (default: exact)")
+      ->check(CLI::Range(0.0, 90.0));
+  cmd->add_option("--distance", args->distance,
+                  "Merge near-planar faces: distance to the plane in model units")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--strict", args->strict,
+                "Refuse (exit 5, nothing written) when derived data would be dropped");
+  cmd->add_flag("--ignore-lengths", args->input.ignore_lengths,
+                "Accept v1.100 files whose stored chunk lengths are wrong (parse by content)");
+  cmd->callback([args, &exit_code] {
+    Diagnostics diag;
+    Result<model::Asset> asset = LoadAsset(args->in, diag, args->input);
+    if (!asset.ok()) {
+      PrintWarnings(diag);
+      exit_code = Fail(asset.status(), true);
+      return;
+    }
+    merge::MergeOptions mo;
+    mo.angle_degrees = args->angle;
+    mo.distance = args->distance;
+    if (mo.angle_degrees > 0 && mo.distance <= 0) mo.distance = INFINITY;
+    if (mo.distance > 0 && mo.angle_degrees <= 0) mo.angle_degrees = 90;
+    Result<merge::MergeReport> report = merge::Optimize(*asset, mo, diag);
+    if (!report.ok()) {
+      PrintWarnings(diag);
+      exit_code = Fail(report.status(), true);
+      return;
+    }
+    Status s = SaveAsset(*asset, args->out, {}, args->strict, diag);
+    PrintWarnings(diag);
+    if (!s.ok()) {
+      exit_code = Fail(s, false);
+      return;
+    }
+    if (!args->report.empty()) {
+      std::string json = merge::ReportJson(*report);
+      Status rs =
+          WriteFileAtomic(args->report, std::vector<std::uint8_t>(json.begin(), json.end()));
+      if (!rs.ok()) {
+        exit_code = Fail(rs, false);
+        return;
+      }
+    }
+    const merge::MergeReport& r = *report;
+    std::fprintf(stderr,
+                 "meshpress: optimize: %llu -> %llu triangles (lower bound %llu), %llu -> %llu "
+                 "vertices, %llu of %llu regions merged, %zu skipped, %.3f s\n",
+                 static_cast<unsigned long long>(r.triangles_before),
+                 static_cast<unsigned long long>(r.triangles_after),
+                 static_cast<unsigned long long>(r.lower_bound_triangles),
+                 static_cast<unsigned long long>(r.vertices_before),
+                 static_cast<unsigned long long>(r.vertices_after),
+                 static_cast<unsigned long long>(r.regions_merged),
+                 static_cast<unsigned long long>(r.regions), r.regions_skipped.size(), r.seconds);
+    exit_code = kExitOk;
+  });
+}
+
+}  // namespace meshpress::cli
