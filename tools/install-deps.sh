@@ -11,13 +11,15 @@ packages=(
   # libraries
   libcli11-dev libtinyxml2-dev libfast-float-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # the optimizer: constrained Delaunay triangulation with exact predicates
+  libcgal-dev libgmp-dev libmpfr-dev
   # fuzzing (libFuzzer) and sanitizers with clang
   clang libclang-rt-14-dev
   # real clients the tests check our output against
   ogre-1.12-tools assimp-utils
 )
 if [[ "${1:-}" == "--bench" ]]; then
-  packages+=(hyperfine time)
+  packages+=(hyperfine time libmeshoptimizer-dev blender)
 fi
 
 export DEBIAN_FRONTEND=noninteractive

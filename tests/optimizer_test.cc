@@ -1,0 +1,302 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The record-merging optimizer: exactness (checked by tests/surface_checker, independent of
+// the merge), minimality against the lower bound, idempotence, the real client, and the
+// hard cases of issue 4 (concave faces, holes, seams, slivers, non-manifold edges...).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+
+#include "formats/registry.h"
+#include "merge/merge.h"
+#include "records/triangle_records.h"
+#include "sample_meshes.h"
+#include "surface_checker.h"
+#include "test_util.h"
+
+namespace meshpress {
+namespace {
+
+using samples::MeshBuilder;
+
+MeshBuilder::Corner C(float x, float y, float z, float u, float v,
+                      std::array<float, 3> n = {0, 0, 1}) {
+  MeshBuilder::Corner c{};
+  c.position = {x, y, z};
+  c.normal = n;
+  c.uv = {u, v};
+  return c;
+}
+
+// Cell (i, j) of the z = 0 plane with cell size 1/4 and planar UVs (shifted by du).
+void Cell(MeshBuilder& mb, int i, int j, float du = 0, float z = 0) {
+  auto p = [&](int a, int b) {
+    float x = 0.25f * static_cast<float>(a), y = 0.25f * static_cast<float>(b);
+    return C(x, y, z, x + du, y);
+  };
+  mb.Triangle(p(i, j), p(i + 1, j), p(i + 1, j + 1));
+  mb.Triangle(p(i, j), p(i + 1, j + 1), p(i, j + 1));
+}
+
+struct Outcome {
+  merge::MergeReport report;
+  model::Asset after;
+  testing::SurfaceComparison cmp;
+  Diagnostics diag;
+};
+
+Outcome Optimized(const model::Asset& before) {
+  Outcome o;
+  o.after = before;
+  Result<merge::MergeReport> r = merge::Optimize(o.after, {}, o.diag);
+  EXPECT_TRUE(r.ok()) << r.status().ToString();
+  if (r.ok()) o.report = *r;
+  o.cmp = testing::CompareSurfaces(before, o.after);
+  return o;
+}
+
+void ExpectExact(const Outcome& o) {
+  EXPECT_TRUE(o.cmp.Exact()) << o.cmp.first_problem << " distance " << o.cmp.max_distance
+                             << " area " << o.cmp.max_area_error << " open "
+                             << o.cmp.open_edges_before << " -> " << o.cmp.open_edges_after;
+}
+
+model::Asset Build(const std::function<void(MeshBuilder&)>& f) {
+  model::Asset a;
+  MeshBuilder mb;
+  f(mb);
+  mb.Finish(a, "M");
+  samples::FinishAsset(a);
+  return a;
+}
+
+TEST(Records, GroupsAndRegionsOfTheHorseshoe) {
+  model::Asset a = samples::Horseshoe();
+  Result<records::AssetRecords> r = records::BuildRecords(a);
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r->submeshes.size(), 1u);
+  const records::TriangleRecordSet& s = r->submeshes[0];
+  EXPECT_EQ(s.records.size(), 88u);
+  EXPECT_EQ(s.group1.size(), 0u);
+  EXPECT_EQ(s.group2.size(), 88u);
+  ASSERT_EQ(s.regions.size(), 2u);
+  for (std::uint32_t k = 0; k < 2; ++k) {
+    auto loops = records::BoundaryLoops(s, k);
+    ASSERT_EQ(loops.size(), 1u);
+    EXPECT_EQ(loops[0].size(), 26u);  // outer 20 cell edges - 1 + the notch 3 + 1 + 3
+  }
+}
+
+TEST(Records, PyramidFacesAreFiveRegions) {
+  Result<records::AssetRecords> r = records::BuildRecords(samples::Pyramid());
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->submeshes[0].regions.size(), 5u);
+  EXPECT_EQ(r->submeshes[0].group1.size(), 0u);
+}
+
+struct SampleCase {
+  const char* name;
+  model::Asset (*make)();
+  std::uint64_t triangles_after;
+};
+
+model::Asset Box() { return samples::GridBox(2, 1, 0.5f, 8); }
+model::Asset Pyramid() { return samples::Pyramid(); }
+model::Asset Bogie() { return samples::BogiePart(1); }
+
+TEST(Optimizer, SamplesAreExactMinimalAndIdempotent) {
+  const SampleCase cases[] = {{"grid_box", Box, 12},
+                              {"pyramid", Pyramid, 6},
+                              {"horseshoe", samples::Horseshoe, 12},
+                              {"bogie", Bogie, 0}};
+  for (const SampleCase& c : cases) {
+    SCOPED_TRACE(c.name);
+    model::Asset before = c.make();
+    Outcome o = Optimized(before);
+    ExpectExact(o);
+    EXPECT_EQ(o.report.triangles_after, o.report.lower_bound_triangles);
+    EXPECT_TRUE(o.report.regions_skipped.empty());
+    if (c.triangles_after) {
+      EXPECT_EQ(o.report.triangles_after, c.triangles_after);
+    }
+    // Idempotent: a second run changes nothing.
+    model::Asset again = o.after;
+    Diagnostics d;
+    ASSERT_TRUE(merge::Optimize(again, {}, d).ok());
+    EXPECT_TRUE(again == o.after);
+  }
+}
+
+TEST(Optimizer, BogieReachesThePapersReduction) {
+  Outcome o = Optimized(samples::BogiePart(1));
+  ExpectExact(o);
+  EXPECT_GE(o.report.triangles_before, 6000u);
+  EXPECT_LE(o.report.triangles_before, 7200u);
+  EXPECT_LE(o.report.triangles_after * 100, o.report.triangles_before * 15);  // >= 85 %
+  EXPECT_LE(o.report.vertices_after * 100, o.report.vertices_before * 9);     // >= 91 %
+}
+
+TEST(Optimizer, ConcaveLShape) {
+  model::Asset a = Build([](MeshBuilder& mb) {
+    for (int i = 0; i < 4; ++i) Cell(mb, i, 0);
+    for (int j = 1; j < 4; ++j) Cell(mb, 0, j);
+  });
+  Outcome o = Optimized(a);
+  ExpectExact(o);
+  EXPECT_EQ(o.report.triangles_after, 4u);  // 6 corners
+  EXPECT_EQ(o.report.vertices_after, 6u);
+}
+
+TEST(Optimizer, FaceWithHoleAndRing) {
+  model::Asset a = Build([](MeshBuilder& mb) {
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        if (!(i >= 1 && i <= 2 && j >= 1 && j <= 2)) Cell(mb, i, j);
+  });
+  Outcome o = Optimized(a);
+  ExpectExact(o);
+  EXPECT_EQ(o.report.triangles_after, 8u);  // n = 8, h = 1
+  EXPECT_EQ(o.report.lower_bound_triangles, 8u);
+}
+
+TEST(Optimizer, TwoFacesTouchingAtOneVertex) {
+  model::Asset a = Build([](MeshBuilder& mb) {
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) {
+        Cell(mb, i, j);
+        Cell(mb, i + 2, j + 2);
+      }
+  });
+  Outcome o = Optimized(a);
+  ExpectExact(o);
+  EXPECT_EQ(o.report.triangles_after, 4u);
+  EXPECT_EQ(o.report.vertices_after, 7u);  // the touching corner is shared
+}
+
+TEST(Optimizer, CollinearRunAlongASharedEdgeStaysWhenTheOtherSideCannotMerge) {
+  // Left half merges; the right half's UVs are not affine, so the run of vertices on the
+  // shared edge must stay (else a T-junction).
+  model::Asset a = Build([](MeshBuilder& mb) {
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) Cell(mb, i, j);
+    for (int i = 4; i < 6; ++i)
+      for (int j = 0; j < 4; ++j) {
+        auto p = [&](int x, int y) {
+          float fx = 0.25f * static_cast<float>(x), fy = 0.25f * static_cast<float>(y);
+          return C(fx, fy, 0, fx + 0.25f * fx * fy, fy);  // bilinear: not affine
+        };
+        mb.Triangle(p(i, j), p(i + 1, j), p(i + 1, j + 1));
+        mb.Triangle(p(i, j), p(i + 1, j + 1), p(i, j + 1));
+      }
+  });
+  Outcome o = Optimized(a);
+  ExpectExact(o);
+  EXPECT_NEAR(o.cmp.open_length_after, o.cmp.open_length_before, 1e-9);
+  EXPECT_LT(o.report.triangles_after, o.report.triangles_before);
+  // The run on x = 1 stays: 5 vertices of the left part there.
+  int on_edge = 0;
+  const model::VertexData& vd = *o.after.submeshes[0].geometry;
+  for (std::uint32_t v = 0; v < vd.vertex_count; ++v) {
+    float x;
+    std::memcpy(&x, vd.buffers[0].data.data() + 32 * v, 4);
+    on_edge += x == 1.0f;
+  }
+  EXPECT_EQ(on_edge, 9);  // 5 positions; at y = 0 both sides have the same UV
+}
+
+TEST(Optimizer, ZeroAreaSliversAndDuplicates) {
+  model::Asset a = Build([](MeshBuilder& mb) {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) Cell(mb, i, j);
+    // A zero-area sliver on three collinear vertices, and a duplicate coplanar triangle.
+    mb.Triangle(C(0, 0, 0, 0, 0), C(0.25f, 0, 0, 0.25f, 0), C(0.5f, 0, 0, 0.5f, 0));
+    mb.Triangle(C(0, 0, 0, 0, 0), C(0.25f, 0, 0, 0.25f, 0), C(0.25f, 0.25f, 0, 0.25f, 0.25f));
+  });
+  Outcome o = Optimized(a);
+  ExpectExact(o);
+  EXPECT_LT(o.report.triangles_after, o.report.triangles_before);
+}
+
+TEST(Optimizer, NonManifoldEdge) {
+  model::Asset a = Build([](MeshBuilder& mb) {
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 2; ++j) Cell(mb, i, j);
+    // A fin standing on the line y = 0.25 makes that edge run non-manifold.
+    for (int i = 0; i < 4; ++i) {
+      float x0 = 0.25f * static_cast<float>(i), x1 = x0 + 0.25f;
+      std::array<float, 3> n{0, -1, 0};
+      mb.Triangle(C(x0, 0.25f, 0, x0, 0, n), C(x1, 0.25f, 0, x1, 0, n),
+                  C(x1, 0.25f, 0.25f, x1, 0.25f, n));
+      mb.Triangle(C(x0, 0.25f, 0, x0, 0, n), C(x1, 0.25f, 0.25f, x1, 0.25f, n),
+                  C(x0, 0.25f, 0.25f, x0, 0.25f, n));
+    }
+  });
+  Outcome o = Optimized(a);
+  ExpectExact(o);
+  EXPECT_LE(o.cmp.open_edges_after, o.cmp.open_edges_before);
+}
+
+TEST(Optimizer, UvSeamOnOnePlane) {
+  model::Asset a = Build([](MeshBuilder& mb) {
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) Cell(mb, i, j, i < 2 ? 0.0f : 0.5f);
+  });
+  Outcome o = Optimized(a);
+  ExpectExact(o);
+  EXPECT_EQ(o.report.triangles_after, 4u) << merge::ReportJson(o.report);  // two rectangles
+  EXPECT_EQ(o.report.triangles_after, o.report.lower_bound_triangles);
+  EXPECT_NEAR(o.cmp.open_length_after, o.cmp.open_length_before, 1e-9);
+}
+
+TEST(Optimizer, MirroredUvSeamIsKeptWithAReason) {
+  model::Asset a = Build([](MeshBuilder& mb) {
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 2; ++j) {
+        auto p = [&](int x, int y) {
+          float fx = 0.25f * static_cast<float>(x), fy = 0.25f * static_cast<float>(y);
+          return C(fx, fy, 0, std::fabs(fx - 0.5f), fy);  // mirrored at x = 0.5
+        };
+        mb.Triangle(p(i, j), p(i + 1, j), p(i + 1, j + 1));
+        mb.Triangle(p(i, j), p(i + 1, j + 1), p(i, j + 1));
+      }
+  });
+  Outcome o = Optimized(a);
+  ExpectExact(o);
+  ASSERT_EQ(o.report.regions_skipped.size(), 1u);
+  EXPECT_NE(o.report.regions_skipped[0].reason.find("TEXTURE_COORDINATES"), std::string::npos);
+}
+
+TEST(Optimizer, MixedMaterialsOnOnePlane) {
+  model::Asset a;
+  MeshBuilder mb;
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 4; ++j) Cell(mb, i, j);
+  mb.Finish(a, "Left");
+  for (int i = 2; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) Cell(mb, i, j);
+  mb.Finish(a, "Right");
+  samples::FinishAsset(a);
+  Outcome o = Optimized(a);
+  ExpectExact(o);
+  ASSERT_EQ(o.after.submeshes.size(), 2u);
+  EXPECT_EQ(o.after.submeshes[0].index.indices.size(), 6u);
+  EXPECT_EQ(o.after.submeshes[1].index.indices.size(), 6u);
+}
+
+TEST(Optimizer, NothingToMergeKeepsGeometryAndIndices) {
+  for (const char* name : {"models_athene.mesh", "models_knot.mesh"}) {
+    SCOPED_TRACE(name);
+    auto path = testing::CorpusFile("ogre", name);
+    auto bytes = testing::ReadBytes(path);
+    Diagnostics diag;
+    Result<model::Asset> a = formats::ReadAsset(path.string(), bytes, diag);
+    ASSERT_TRUE(a.ok());
+    model::Asset b = *a;
+    ASSERT_TRUE(merge::Optimize(b, {}, diag).ok());
+    EXPECT_TRUE(b == *a);
+  }
+}
+
+}  // namespace
+}  // namespace meshpress
