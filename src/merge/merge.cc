@@ -13,8 +13,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <unordered_map>
@@ -224,9 +222,6 @@ std::string Optimizer::CheckAffine(RegionWork& w) {
         }
         double pred = la * fa[k] + lb * fb[k] + lc * fc[k];
         if (!(std::fabs(pred - f) <= tol)) {
-          if (std::getenv("MESHPRESS_DEBUG_AFFINE"))
-            std::fprintf(stderr, "affine: sem %d comp %d pred %.9g got %.9g tol %.3g n %zu\n",
-                         e.semantic, k, pred, f, tol, w.positions.size());
           return std::string(model::SemanticName(e.semantic));
         }
       }
