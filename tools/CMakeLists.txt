@@ -5,6 +5,8 @@ add_executable(meshpress
   meshpress/cmd_convert.cc
   meshpress/cmd_info.cc
   meshpress/cmd_diff.cc
+  meshpress/cmd_optimize.cc
+  meshpress/cmd_records.cc
 )
 target_compile_definitions(meshpress PRIVATE MESHPRESS_VERSION="${PROJECT_VERSION}")
 find_package(PkgConfig REQUIRED)

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   cli::AddConvertCommand(app, exit_code);
   cli::AddInfoCommand(app, exit_code);
   cli::AddDiffCommand(app, exit_code);
+  cli::AddRecordsCommand(app, exit_code);
+  cli::AddOptimizeCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
