@@ -12,6 +12,7 @@
 #include "diff/render.h"
 #include "formats/ogre_binary/ogre_binary.h"
 #include "formats/ogre_xml/ogre_xml.h"
+#include "merge/merge.h"
 #include "model/vertex_format.h"
 #include "sample_meshes.h"
 #include "test_util.h"
@@ -82,6 +83,34 @@ TEST(Diff, AMeshAgainstItselfAndItsXmlIsAtDistanceZero) {
     EXPECT_EQ(xml.hausdorff, 0.0) << name;
     EXPECT_EQ(xml.uv, 0.0) << name;
     EXPECT_TRUE(xml.equivalent) << name;
+  }
+}
+
+// The diff is the optimizer's independent checker: an optimized mesh is the same surface
+// with the same attributes, so it is equivalent at the default tolerances (1e-6 of the
+// diagonal, attributes within 1e-6).
+TEST(Diff, AnOptimizedMeshIsEquivalentToItsSource) {
+  std::vector<std::pair<std::string, model::Asset>> inputs;
+  inputs.emplace_back("bogie sample", samples::BogiePart(1));
+  for (const char* name :
+       {"models_tudorhouse.mesh", "PCZAppMedia_room_nxpz.mesh", "models_column.mesh"})
+    inputs.emplace_back(name, ReadMesh(testing::CorpusFile("ogre", name)));
+  for (auto& [name, a] : inputs) {
+    model::Asset b = a;
+    Diagnostics diag;
+    Result<merge::MergeReport> m = merge::Optimize(b, {}, diag);
+    ASSERT_TRUE(m.ok()) << name << ": " << m.status().ToString();
+    diff::DiffReport r = diff::Diff(a, b, Fast());
+    EXPECT_TRUE(r.geometry_equivalent)
+        << name << ": hausdorff " << r.hausdorff << " of diagonal " << r.diagonal << ", uv " << r.uv
+        << ", normal " << r.normal << ", colour " << r.colour;
+    EXPECT_LE(r.hausdorff, 1e-6 * r.diagonal) << name;
+    bool significant = false;
+    for (const diff::StructuralChange& c : r.structure) significant |= c.significant;
+    EXPECT_FALSE(significant) << name;
+    if (name == "bogie sample") {
+      EXPECT_LT(m->triangles_after, m->triangles_before / 5) << "the sample must really change";
+    }
   }
 }
 

@@ -56,6 +56,13 @@ void Draw(const Surface& s, const View& view, const Vec3& centre, double scale, 
     double shade = len > 0 ? 0.35 + 0.65 * std::abs(n[view.depth]) / len : 0.35;
     double area = (px[1] - px[0]) * (py[2] - py[0]) - (px[2] - px[0]) * (py[1] - py[0]);
     if (std::abs(area) < 1e-12) continue;
+    // Pixel distance to edge k is w_k * 2 area / |edge k|: the wireframe lines of the
+    // before and after panels (so a merge is visible), 0.6 px either side.
+    double edge_len[3];
+    for (int k = 0; k < 3; ++k) {
+      int i = (k + 1) % 3, j = (k + 2) % 3;
+      edge_len[k] = std::hypot(px[j] - px[i], py[j] - py[i]);
+    }
     int xmin = std::max(0, static_cast<int>(std::floor(std::min({px[0], px[1], px[2]}))));
     int xmax =
         std::min(panel.size - 1, static_cast<int>(std::ceil(std::max({px[0], px[1], px[2]}))));
@@ -74,6 +81,11 @@ void Draw(const Surface& s, const View& view, const Vec3& centre, double scale, 
         if (z <= zb) continue;
         zb = z;
         std::uint8_t c[3] = {170, 170, 175};
+        const double w[3] = {w0, w1, w2};
+        bool edge = false;
+        for (int k = 0; k < 3; ++k)
+          edge = edge || (edge_len[k] > 0 && w[k] * std::abs(area) / edge_len[k] < 0.6);
+        if (edge && heat == nullptr) c[0] = c[1] = c[2] = 60;
         if (heat != nullptr) {
           const auto& h = (*heat)[t];
           double d = w0 * h[0] + w1 * h[1] + w2 * h[2];

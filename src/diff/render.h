@@ -15,7 +15,8 @@ struct Image {
   std::vector<std::uint8_t> rgb;  // row-major, 3 bytes per pixel
 };
 
-// Rows: views along -Z (front), +X (side), -Y (top); columns: A, B, B coloured by the
+// Rows: views along -Z (front), +X (side), -Y (top); columns: A and B shaded with their
+// triangle edges drawn, then B coloured by the
 // distance of its vertices to A (blue 0 to red at the largest distance; all blue when the
 // surfaces coincide). Panels are `panel` pixels square and share one framing, so the same
 // point is at the same pixel in every column of a row. Background is white.
