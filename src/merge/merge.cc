@@ -436,18 +436,45 @@ void Optimizer::Apply() {
     std::vector<std::uint32_t> out;
     std::vector<std::uint8_t> emitted(merged.size(), 0);
     const std::vector<std::uint32_t>& idx = sm.index.indices;
+    // Per-face data of .3ds sources follow their triangles: a new triangle takes its
+    // region's smoothing mask (one per region, see records) and shows only the edges on the
+    // region's boundary, as 3ds Max does for a polygon (face flags bits 0-2: C-A, B-C, A-B).
+    const bool groups = !sm.smoothing_groups.empty(), flags = !sm.face_flags.empty();
+    std::vector<std::uint32_t> out_groups;
+    std::vector<std::uint16_t> out_flags;
     for (std::size_t r = 0; r < set.records.size(); ++r) {
       std::int32_t region = set.records[r].region;
       if (region >= 0 && merged[region]) {
         if (!emitted[region]) {
           emitted[region] = 1;
-          for (const auto& t : merged[region]->result) out.insert(out.end(), t.begin(), t.end());
+          const auto& result = merged[region]->result;
+          std::unordered_set<std::uint64_t> directed;
+          for (const auto& t : result)
+            for (int k = 0; k < 3; ++k) directed.insert(std::uint64_t{t[k]} << 32 | t[(k + 1) % 3]);
+          for (const auto& t : result) {
+            out.insert(out.end(), t.begin(), t.end());
+            if (groups) out_groups.push_back(sm.smoothing_groups[r]);
+            if (flags) {
+              auto boundary = [&](int a, int b) {
+                return !directed.count(std::uint64_t{t[b]} << 32 | t[a]);
+              };
+              std::uint16_t f = static_cast<std::uint16_t>(sm.face_flags[r] & ~0x7u);
+              if (boundary(2, 0)) f |= 0x1;
+              if (boundary(1, 2)) f |= 0x2;
+              if (boundary(0, 1)) f |= 0x4;
+              out_flags.push_back(f);
+            }
+          }
         }
         continue;
       }
       out.insert(out.end(), idx.begin() + static_cast<std::ptrdiff_t>(3 * r),
                  idx.begin() + static_cast<std::ptrdiff_t>(3 * r + 3));
+      if (groups) out_groups.push_back(sm.smoothing_groups[r]);
+      if (flags) out_flags.push_back(sm.face_flags[r]);
     }
+    if (groups) sm.smoothing_groups = std::move(out_groups);
+    if (flags) sm.face_flags = std::move(out_flags);
     // A trailing partial triangle (malformed input) is kept as stored.
     out.insert(out.end(), idx.begin() + static_cast<std::ptrdiff_t>(3 * set.records.size()),
                idx.end());

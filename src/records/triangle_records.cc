@@ -207,8 +207,10 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       set.skip_reason = "geometry without a readable position element";
     else if (sm.index.indices.empty())
       set.skip_reason = "no index buffer";
-    else if (!sm.smoothing_groups.empty() || !sm.face_flags.empty())
-      set.skip_reason = "per-face 3DS smoothing groups / flags";
+    else if ((!sm.smoothing_groups.empty() &&
+              sm.smoothing_groups.size() != sm.index.indices.size() / 3) ||
+             (!sm.face_flags.empty() && sm.face_flags.size() != sm.index.indices.size() / 3))
+      set.skip_reason = "per-face 3DS smoothing groups / flags do not match the triangles";
     if (!set.skip_reason.empty()) continue;
     const std::vector<std::uint32_t>& idx = sm.index.indices;
     const std::size_t n = idx.size() / 3;
@@ -281,9 +283,12 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
         const TriangleRecord& ry = set.records[y / 3];
         std::uint32_t f = y % 3;
         // Attributes continuous: same class at both ends (x's corner e sits where y's f+1).
-        bool ok = g.attributes[rx.vertex[e]] == g.attributes[ry.vertex[(f + 1) % 3]] &&
-                  g.attributes[rx.vertex[(e + 1) % 3]] == g.attributes[ry.vertex[f]] &&
-                  g.skin[rx.vertex[0]] == g.skin[ry.vertex[0]];
+        bool ok =
+            g.attributes[rx.vertex[e]] == g.attributes[ry.vertex[(f + 1) % 3]] &&
+            g.attributes[rx.vertex[(e + 1) % 3]] == g.attributes[ry.vertex[f]] &&
+            g.skin[rx.vertex[0]] == g.skin[ry.vertex[0]] &&
+            // 3DS smoothing groups: one mask per face, so a region keeps one.
+            (sm.smoothing_groups.empty() || sm.smoothing_groups[r] == sm.smoothing_groups[y / 3]);
         if (ok) {
           const Vec3& p = out.positions[rx.position[e]];
           const Vec3& q = out.positions[rx.position[(e + 1) % 3]];
