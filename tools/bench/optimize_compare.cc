@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// meshpress optimize against meshopt_simplify (target error 1e-6) on the same meshes, in the
+// same process: triangles after, in-process seconds, and the largest distance each result is
+// from its input, measured the same way for both (meshpress diff's symmetric Hausdorff
+// distance, relative to the diagonal). Optionally writes each input as OBJ for Blender
+// (tools/bench/blender_dissolve.py). Markdown on stdout.
+//   optimize_compare [--obj DIR] MESH...
+#include <meshoptimizer.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "base/file_io.h"
+#include "diff/diff.h"
+#include "formats/registry.h"
+#include "merge/merge.h"
+#include "model/vertex_format.h"
+
+namespace {
+
+using namespace meshpress;
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// meshopt_simplify on every triangle-list submesh; positions of the submesh's geometry.
+double SimplifyAll(model::Asset& a, std::uint64_t& triangles_after) {
+  double total = 0;
+  triangles_after = 0;
+  for (model::SubMesh& sm : a.submeshes) {
+    const model::VertexData* g = a.GeometryOf(sm);
+    if (g == nullptr || sm.operation_or_default() != model::kTriangleList ||
+        sm.index.indices.empty()) {
+      triangles_after += model::TriangleCount(sm, a);
+      continue;
+    }
+    const model::VertexElement* pos = g->FindElement(model::kPosition);
+    std::vector<float> p(std::size_t{g->vertex_count} * 3);
+    for (std::uint32_t v = 0; v < g->vertex_count; ++v) {
+      auto d = model::DecodeElement(pos->type, g->ElementBytes(*pos, v));
+      for (int k = 0; k < 3; ++k) p[3 * v + k] = static_cast<float>(d[k]);
+    }
+    std::vector<unsigned int> out(sm.index.indices.size());
+    auto t0 = Clock::now();
+    float error = 0;
+    std::size_t n = meshopt_simplify(out.data(), sm.index.indices.data(), sm.index.indices.size(),
+                                     p.data(), g->vertex_count, 12, 0, 1e-6f, 0, &error);
+    total += Seconds(t0);
+    out.resize(n);
+    sm.index.indices.assign(out.begin(), out.end());
+    triangles_after += n / 3;
+  }
+  return total;
+}
+
+void WriteObj(const model::Asset& a, const std::string& path) {
+  std::ofstream o(path);
+  std::size_t base = 1;
+  for (const model::SubMesh& sm : a.submeshes) {
+    const model::VertexData* g = a.GeometryOf(sm);
+    if (g == nullptr || sm.operation_or_default() != model::kTriangleList) continue;
+    const model::VertexElement* pos = g->FindElement(model::kPosition);
+    for (std::uint32_t v = 0; v < g->vertex_count; ++v) {
+      auto d = model::DecodeElement(pos->type, g->ElementBytes(*pos, v));
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "v %.9g %.9g %.9g\n", d[0], d[1], d[2]);
+      o << buf;
+    }
+    for (std::size_t i = 0; i + 2 < sm.index.indices.size(); i += 3)
+      o << "f " << base + sm.index.indices[i] << ' ' << base + sm.index.indices[i + 1] << ' '
+        << base + sm.index.indices[i + 2] << '\n';
+    base += g->vertex_count;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string obj_dir;
+  std::vector<std::string> inputs;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--obj") == 0 && i + 1 < argc) {
+      obj_dir = argv[++i];
+    } else {
+      inputs.push_back(argv[i]);
+    }
+  }
+  std::printf(
+      "| mesh | triangles | meshpress after | meshpress s | meshpress distance | "
+      "meshopt after | meshopt s | meshopt distance |\n| --- | --- | --- | --- | --- | --- | --- | "
+      "--- |\n");
+  for (const std::string& path : inputs) {
+    auto file = FileBytes::Open(path);
+    if (!file.ok()) return 2;
+    Diagnostics diag;
+    auto asset = formats::ReadAsset(path, file->bytes(), diag);
+    if (!asset.ok()) {
+      std::fprintf(stderr, "%s: %s\n", path.c_str(), asset.status().ToString().c_str());
+      return 2;
+    }
+    if (!obj_dir.empty()) {
+      std::string name = path.substr(path.find_last_of('/') + 1);
+      WriteObj(*asset, obj_dir + "/" + name + ".obj");
+    }
+    model::Asset ours = *asset;
+    auto t0 = Clock::now();
+    auto report = merge::Optimize(ours, {}, diag);
+    double ours_s = Seconds(t0);
+    if (!report.ok()) return 3;
+    model::Asset theirs = *asset;
+    std::uint64_t theirs_after = 0;
+    double theirs_s = SimplifyAll(theirs, theirs_after);
+    diff::DiffOptions o;
+    diff::DiffReport d_ours = diff::Diff(*asset, ours, o);
+    diff::DiffReport d_theirs = diff::Diff(*asset, theirs, o);
+    std::printf("| %s | %llu | %llu | %.4f | %.2g | %llu | %.4f | %.2g |\n",
+                path.substr(path.find_last_of('/') + 1).c_str(),
+                static_cast<unsigned long long>(report->triangles_before),
+                static_cast<unsigned long long>(report->triangles_after), ours_s,
+                d_ours.hausdorff / d_ours.diagonal, static_cast<unsigned long long>(theirs_after),
+                theirs_s, d_theirs.hausdorff / d_theirs.diagonal);
+  }
+  return 0;
+}
