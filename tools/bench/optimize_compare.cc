@@ -79,9 +79,50 @@ void WriteObj(const model::Asset& a, const std::string& path) {
   }
 }
 
+// Positions and faces of an OBJ (fan-triangulated polygons) as a one-submesh asset.
+model::Asset ReadObj(const std::string& path) {
+  model::Asset a;
+  model::SubMesh& sm = a.submeshes.emplace_back();
+  sm.material = "obj";
+  sm.operation = model::kTriangleList;
+  sm.index.is_32bit = true;
+  model::VertexData& g = sm.geometry.emplace();
+  g.elements = {{0, model::kFloat3, model::kPosition, 0, 0}};
+  model::VertexBuffer& b = g.buffers.emplace_back();
+  b.vertex_size = 12;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("v ", 0) == 0) {
+      float p[3] = {0, 0, 0};
+      std::sscanf(line.c_str() + 2, "%f %f %f", &p[0], &p[1], &p[2]);
+      b.data.insert(b.data.end(), reinterpret_cast<std::uint8_t*>(p), reinterpret_cast<std::uint8_t*>(p) + 12);
+    } else if (line.rfind("f ", 0) == 0) {
+      std::vector<std::uint32_t> f;
+      const char* s = line.c_str() + 2;
+      while (*s) {
+        while (*s == ' ') ++s;
+        if (!*s) break;
+        f.push_back(static_cast<std::uint32_t>(std::strtoul(s, nullptr, 10) - 1));
+        while (*s && *s != ' ') ++s;
+      }
+      for (std::size_t i = 1; i + 1 < f.size(); ++i)
+        sm.index.indices.insert(sm.index.indices.end(), {f[0], f[i], f[i + 1]});
+    }
+  }
+  g.vertex_count = static_cast<std::uint32_t>(b.data.size() / 12);
+  return a;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 4 && std::strcmp(argv[1], "--obj-distance") == 0) {
+    model::Asset a = ReadObj(argv[2]), b = ReadObj(argv[3]);
+    diff::DiffReport d = diff::Diff(a, b, {});
+    std::printf("%.3g\n", d.hausdorff / d.diagonal);
+    return 0;
+  }
   std::string obj_dir;
   std::vector<std::string> inputs;
   for (int i = 1; i < argc; ++i) {
