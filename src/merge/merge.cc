@@ -135,6 +135,8 @@ void Optimizer::Prepare(RegionWork& w) {
   }
   if (w.sign == 0) return Fail(w, "degenerate seed triangle");
   std::unordered_set<std::uint64_t> edges;
+  edges.reserve(3 * w.records->size());
+  w.vertex_at.reserve(3 * w.records->size());
   for (std::uint32_t r : *w.records) {
     const TriangleRecord& t = set.records[r];
     if (Orient2D(Project(P[t.position[0]], w.axis), Project(P[t.position[1]], w.axis),

@@ -171,13 +171,16 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       }
     }
     std::vector<Vec3> base(vd->vertex_count);
+    welded.reserve(welded.size() + vd->vertex_count);
+    classes.reserve(classes.size() + vd->vertex_count);
     std::string key;
     for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
       std::array<double, 4> p = model::DecodeElement(pos->type, vd->ElementBytes(*pos, v));
       base[v] = {p[0], p[1], p[2]};
+      // try_emplace: no node is allocated for a position already seen (most of them).
       auto [it, added] =
-          welded.emplace(std::array<std::uint64_t, 3>{Bits(p[0]), Bits(p[1]), Bits(p[2])},
-                         static_cast<std::uint32_t>(out.positions.size()));
+          welded.try_emplace(std::array<std::uint64_t, 3>{Bits(p[0]), Bits(p[1]), Bits(p[2])},
+                             static_cast<std::uint32_t>(out.positions.size()));
       if (added) out.positions.push_back(base[v]);
       g.position[v] = it->second;
       key.clear();
@@ -187,7 +190,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
         key.append(reinterpret_cast<const char*>(bytes), model::TypeInfo(e.type).size);
       }
       key.append(reinterpret_cast<const char*>(&g.skin[v]), sizeof(std::uint32_t));
-      auto [cit, cadded] = classes.emplace(key, static_cast<std::uint32_t>(classes.size()));
+      auto [cit, cadded] = classes.try_emplace(key, static_cast<std::uint32_t>(classes.size()));
       g.attributes[v] = cit->second;
     }
     MarkMoving(asset, static_cast<std::uint16_t>(t), *vd, base, g.moves);
