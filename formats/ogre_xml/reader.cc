@@ -12,6 +12,7 @@
 #include <limits>
 #include <string>
 
+#include "formats/ogre_xml/dialect.h"
 #include "formats/ogre_xml/ogre_xml.h"
 #include "formats/ogre_xml/text.h"
 #include "model/vertex_format.h"
@@ -22,43 +23,6 @@ namespace {
 using model::VertexElement;
 using tinyxml2::XMLAttribute;
 using tinyxml2::XMLElement;
-
-bool IsFloatText(std::uint16_t type) {
-  return (type >= model::kFloat1 && type <= model::kFloat4) ||
-         (type >= model::kHalf1 && type <= model::kHalf4);
-}
-
-bool IsColourType(std::uint16_t type) {
-  return type == model::kColour || type == model::kColourArgb || type == model::kColourAbgr ||
-         type == model::kUByte4Norm;
-}
-
-double TexcoordScale(std::uint16_t type) {
-  if (type == model::kUByte4) return 255.0;
-  if (type >= model::kShort1 && type <= model::kShort4) return 65535.0;
-  return 1.0;
-}
-
-const char* OgreElementName(std::uint16_t semantic) {
-  switch (semantic) {
-    case model::kPosition:
-      return "position";
-    case model::kNormal:
-      return "normal";
-    case model::kTangent:
-      return "tangent";
-    case model::kBinormal:
-      return "binormal";
-    case model::kDiffuse:
-      return "colour_diffuse";
-    case model::kSpecular:
-      return "colour_specular";
-    case model::kTexCoord:
-      return "texcoord";
-    default:
-      return nullptr;
-  }
-}
 
 // Ogre 1.12's texcoord type names (texture_coord_dimensions_N).
 bool TexcoordType(std::string_view s, std::uint16_t& type) {

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <string>
 
+#include "formats/ogre_xml/dialect.h"
 #include "formats/ogre_xml/ogre_xml.h"
 #include "formats/ogre_xml/text.h"
 #include "model/vertex_format.h"
@@ -35,28 +36,6 @@ bool ValidUtf8(const std::string& s) {
   return true;
 }
 
-// Ogre XML names of the semantics its dialect has a sub-element for.
-const char* OgreElementName(std::uint16_t semantic) {
-  switch (semantic) {
-    case model::kPosition:
-      return "position";
-    case model::kNormal:
-      return "normal";
-    case model::kTangent:
-      return "tangent";
-    case model::kBinormal:
-      return "binormal";
-    case model::kDiffuse:
-      return "colour_diffuse";
-    case model::kSpecular:
-      return "colour_specular";
-    case model::kTexCoord:
-      return "texcoord";
-    default:
-      return nullptr;
-  }
-}
-
 const char* OgreFlagName(std::uint16_t semantic) {
   switch (semantic) {
     case model::kPosition:
@@ -74,24 +53,6 @@ const char* OgreFlagName(std::uint16_t semantic) {
     default:
       return nullptr;
   }
-}
-
-bool IsColourType(std::uint16_t type) {
-  return type == model::kColour || type == model::kColourArgb || type == model::kColourAbgr ||
-         type == model::kUByte4Norm;
-}
-
-// Types whose components are written and read as float text (exact by construction).
-bool IsFloatText(std::uint16_t type) {
-  return (type >= model::kFloat1 && type <= model::kFloat4) ||
-         (type >= model::kHalf1 && type <= model::kHalf4);
-}
-
-// Ogre's texcoord encodings: ubyte4 as byte/255, shortN as value/65535 (6.4).
-double TexcoordScale(std::uint16_t type) {
-  if (type == model::kUByte4) return 255.0;
-  if (type >= model::kShort1 && type <= model::kShort4) return 65535.0;
-  return 1.0;
 }
 
 std::string TexcoordDimensions(std::uint16_t type) {
