@@ -9,7 +9,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <regex>
 
 #include "asset_testing.h"
 #include "formats/ogre_binary/ogre_binary.h"
@@ -124,10 +123,11 @@ TEST_P(OgreTools, AssimpReadsOurVersion18WithTheSameFaceCount) {
   testing::WriteBytes(out, WriteOrDie(a, "[MeshSerializer_v1.8]", ByteOrder::kLittle, diag));
   testing::CommandResult r = testing::Run({"assimp", "info", out.string(), "-r"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  std::smatch m;
-  std::regex line(R"((^|\n)Faces:\s+(\d+)\n)");
-  ASSERT_TRUE(std::regex_search(r.out, m, line)) << r.out;
-  EXPECT_EQ(std::stoull(m[2]), faces);
+  // The summary line "Faces:   2880" (parsed by hand: std::regex trips GCC 12's
+  // -Wmaybe-uninitialized in the sanitizer build).
+  std::size_t at = r.out.find("\nFaces:");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_EQ(std::stoull(r.out.substr(at + 7)), faces) << r.out;
 }
 
 // What OgreMeshUpgrader changes by itself (measured, see docs/ogre-tools.md): it rebuilds edge

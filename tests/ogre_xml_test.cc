@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <regex>
 #include <sstream>
 
 #include "asset_testing.h"
@@ -89,8 +88,13 @@ TEST_P(XmlCorpus, BinaryToXmlToBinaryIsExact) {
 // out in its own fixed order (6.4), so elements of a vertex and flags of a buffer are sorted;
 // it gives every pose normals (pitfall 28), which are dropped where the original had none.
 std::string OgreComparable(std::string xml, bool drop_pose_normals) {
+  // (Parsed by hand: std::regex trips GCC 12's -Wmaybe-uninitialized in the sanitizer build.)
   if (drop_pose_normals)
-    xml = std::regex_replace(xml, std::regex(R"re( nx="[^"]*" ny="[^"]*" nz="[^"]*")re"), "");
+    for (std::size_t at; (at = xml.find(" nx=\"")) != std::string::npos;) {
+      std::size_t end = at;
+      for (int quotes = 0; quotes < 6 && end < xml.size(); ++end) quotes += xml[end] == '"';
+      xml.erase(at, end - at);  // nx="..." ny="..." nz="..."
+    }
   std::vector<std::string> lines;
   std::stringstream ss(xml);
   for (std::string line; std::getline(ss, line);) lines.push_back(line);
@@ -98,11 +102,13 @@ std::string OgreComparable(std::string xml, bool drop_pose_normals) {
   for (std::size_t i = 0; i < lines.size(); ++i) {
     std::string& l = lines[i];
     if (l.find("<vertexbuffer ") != std::string::npos) {
-      std::vector<std::string> attrs;
-      std::regex attr(R"re(\w+="[^"]*")re");
-      for (auto it = std::sregex_iterator(l.begin(), l.end(), attr); it != std::sregex_iterator();
-           ++it)
-        attrs.push_back(it->str());
+      std::vector<std::string> attrs;  // name="value" pieces
+      for (std::size_t at = l.find(' '); at != std::string::npos;) {
+        std::size_t q1 = l.find('"', at), q2 = q1 == std::string::npos ? q1 : l.find('"', q1 + 1);
+        if (q2 == std::string::npos) break;
+        attrs.push_back(l.substr(at + 1, q2 - at));
+        at = l.find(' ', q2);
+      }
       std::sort(attrs.begin(), attrs.end());
       l = "<vertexbuffer";
       for (const std::string& a : attrs) l += " " + a;
