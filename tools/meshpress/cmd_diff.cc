@@ -159,7 +159,8 @@ void AddDiffCommand(CLI::App& app, int& exit_code) {
     Diagnostics diag;
     Result<model::Asset> a = LoadAsset(args->a, diag, args->input);
     if (!a.ok()) {
-      exit_code = Fail(a.status(), true) == kExitOk ? kExitOk : kExitInput;
+      Fail(a.status(), true);
+      exit_code = kExitInput;  // diff: every error is 2 (0 and 1 are its answers)
       return;
     }
     Result<model::Asset> b = LoadAsset(args->b, diag, args->input);
