@@ -96,7 +96,8 @@ model::Asset ReadObj(const std::string& path) {
     if (line.rfind("v ", 0) == 0) {
       float p[3] = {0, 0, 0};
       std::sscanf(line.c_str() + 2, "%f %f %f", &p[0], &p[1], &p[2]);
-      b.data.insert(b.data.end(), reinterpret_cast<std::uint8_t*>(p), reinterpret_cast<std::uint8_t*>(p) + 12);
+      b.data.insert(b.data.end(), reinterpret_cast<std::uint8_t*>(p),
+                    reinterpret_cast<std::uint8_t*>(p) + 12);
     } else if (line.rfind("f ", 0) == 0) {
       std::vector<std::uint32_t> f;
       const char* s = line.c_str() + 2;
