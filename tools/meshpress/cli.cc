@@ -2,12 +2,23 @@
 // Reading, writing and reporting shared by the meshpress commands.
 #include "cli.h"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 
 #include "base/file_io.h"
 #include "formats/registry.h"
 
 namespace meshpress::cli {
+
+void AddInputOptions(CLI::App* cmd, InputOptions& input) {
+  cmd->add_flag("--ignore-lengths", input.ignore_lengths,
+                "Accept v1.100 files whose stored chunk lengths are wrong (parse by content)");
+  cmd->add_flag("--no-axis-conversion", input.no_axis_conversion,
+                ".3ds: keep 3DS's Z-up coordinates and texture origin instead of converting "
+                "to and from Ogre's Y-up");
+  cmd->add_flag("--salvage", input.salvage,
+                ".3ds: read what is complete in a damaged file (warnings say what was skipped)");
+}
 
 int Fail(const Status& status, bool reading) {
   std::fprintf(stderr, "meshpress: error: %s\n", status.ToString().c_str());

@@ -32,6 +32,10 @@ struct InputOptions {
   bool salvage = false;             // .3ds: read the complete part of a damaged file
 };
 
+// Adds the options every reading command has (--ignore-lengths, --no-axis-conversion,
+// --salvage) to `cmd`.
+void AddInputOptions(CLI::App* cmd, InputOptions& input);
+
 // Prints "meshpress: error: <status>" and returns the exit code for it; `reading` tells
 // whether the failure concerns an input (2) or an output (4) when the code is kIoError.
 int Fail(const Status& status, bool reading);

@@ -24,13 +24,7 @@ void AddConvertCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"little", "big"}));
   cmd->add_flag("--strict", args->strict,
                 "Refuse (exit 5, nothing written) when the output cannot hold everything");
-  cmd->add_flag("--ignore-lengths", args->input.ignore_lengths,
-                "Accept v1.100 files whose stored chunk lengths are wrong (parse by content)");
-  cmd->add_flag("--no-axis-conversion", args->input.no_axis_conversion,
-                ".3ds: keep 3DS's Z-up coordinates and texture origin instead of converting "
-                "to and from Ogre's Y-up");
-  cmd->add_flag("--salvage", args->input.salvage,
-                ".3ds: read what is complete in a damaged file (warnings say what was skipped)");
+  AddInputOptions(cmd, args->input);
   cmd->callback([args, &exit_code] {
     Diagnostics diag;
     Result<model::Asset> asset = LoadAsset(args->in, diag, args->input);

@@ -155,6 +155,7 @@ void AddDiffCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--samples", args->samples, "Area-weighted samples per surface (default 200000)");
   cmd->add_option("--image", args->image, "Write a before/after/heat-map PNG");
+  AddInputOptions(cmd, args->input);
   cmd->callback([args, &exit_code] {
     Diagnostics diag;
     Result<model::Asset> a = LoadAsset(args->a, diag, args->input);

@@ -139,12 +139,7 @@ void AddInfoCommand(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("info", "Describe a mesh file");
   cmd->add_option("IN", args->in, "Input file")->required();
   cmd->add_flag("--json", args->json, "Machine-readable output");
-  cmd->add_flag("--ignore-lengths", args->input.ignore_lengths,
-                "Accept v1.100 files whose stored chunk lengths are wrong (parse by content)");
-  cmd->add_flag("--no-axis-conversion", args->input.no_axis_conversion,
-                ".3ds: report 3DS's Z-up coordinates instead of Ogre's Y-up");
-  cmd->add_flag("--salvage", args->input.salvage,
-                ".3ds: read what is complete in a damaged file (warnings say what was skipped)");
+  AddInputOptions(cmd, args->input);
   cmd->callback([args, &exit_code] {
     Diagnostics diag;
     Result<model::Asset> asset = LoadAsset(args->in, diag, args->input);

@@ -31,8 +31,7 @@ void AddOptimizeCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--strict", args->strict,
                 "Refuse (exit 5, nothing written) when derived data would be dropped");
-  cmd->add_flag("--ignore-lengths", args->input.ignore_lengths,
-                "Accept v1.100 files whose stored chunk lengths are wrong (parse by content)");
+  AddInputOptions(cmd, args->input);
   cmd->callback([args, &exit_code] {
     Diagnostics diag;
     Result<model::Asset> asset = LoadAsset(args->in, diag, args->input);
@@ -52,7 +51,9 @@ void AddOptimizeCommand(CLI::App& app, int& exit_code) {
       exit_code = Fail(report.status(), true);
       return;
     }
-    Status s = SaveAsset(*asset, args->out, {}, args->strict, diag);
+    formats::WriteOptions wo;
+    wo.axis_conversion = !args->input.no_axis_conversion;  // .3ds out as it came in
+    Status s = SaveAsset(*asset, args->out, wo, args->strict, diag);
     PrintWarnings(diag);
     if (!s.ok()) {
       exit_code = Fail(s, false);

@@ -26,8 +26,7 @@ void AddRecordsCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0.0, 90.0));
   cmd->add_option("--distance", args->distance, "Plane distance tolerance in model units")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--ignore-lengths", args->input.ignore_lengths,
-                "Accept v1.100 files whose stored chunk lengths are wrong (parse by content)");
+  AddInputOptions(cmd, args->input);
   cmd->callback([args, &exit_code] {
     Diagnostics diag;
     Result<model::Asset> asset = LoadAsset(args->in, diag, args->input);
