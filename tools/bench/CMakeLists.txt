@@ -11,3 +11,5 @@ if(MESHOPTIMIZER_LIBRARY)
   target_link_libraries(optimize_compare PRIVATE meshpress::formats meshpress::core
     ${MESHOPTIMIZER_LIBRARY} meshpress_warnings)
 endif()
+add_executable(optimize_scale optimize_scale.cc)
+target_link_libraries(optimize_scale PRIVATE meshpress_samples meshpress::core meshpress_warnings)
