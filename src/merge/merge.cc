@@ -119,7 +119,7 @@ void Optimizer::Prepare(RegionWork& w) {
     w.axis = DominantAxis(n);
     w.sign = Orient2D(Project(P[t.position[0]], w.axis), Project(P[t.position[1]], w.axis),
                       Project(P[t.position[2]], w.axis));
-    if (!options_.angle_degrees && !options_.distance) {
+    if (options_.angle_degrees == 0 && options_.distance == 0) {
       w.deviation = 0;
     } else {
       double len = std::sqrt(best);
