@@ -207,6 +207,28 @@ TEST(OgreBinaryRobustness, SecondVertexDeclarationIsRejected) {
   ExpectCleanError(bytes, "second declaration");
 }
 
+// Found by fuzz_ogre_binary: a geometry without elements and without a declaration chunk was
+// written back with an empty declaration, which is not the file it came from.
+TEST(OgreBinaryRobustness, GeometryWithoutDeclarationStaysWithout) {
+  model::Asset a;
+  a.source.version = "[MeshSerializer_v1.40]";
+  model::SubMesh& sm = a.submeshes.emplace_back();
+  sm.material = "empty";
+  sm.geometry.emplace();  // no vertices, no elements, no buffers
+  Diagnostics diag;
+  ob::WriteOptions o;
+  o.version = a.source.version;
+  std::vector<std::uint8_t> bytes = ob::Write(a, o, diag).value();
+  std::vector<ob::ChunkSpan> map;
+  ob::ReadOptions ro;
+  ro.chunk_map = &map;
+  Result<model::Asset> b = ob::Read(bytes, diag, ro);
+  ASSERT_TRUE(b.ok()) << b.status().ToString();
+  for (const ob::ChunkSpan& c : map) EXPECT_NE(c.id, ob::M_GEOMETRY_VERTEX_DECLARATION);
+  EXPECT_EQ(testing::FirstDifference(bytes, ob::Write(*b, o, diag).value()), "");
+  EXPECT_TRUE(b->submeshes[0].geometry->child_order.empty());
+}
+
 TEST(OgreBinaryRobustness, IgnoreLengthsAcceptsWhatOgreAccepts) {
   std::vector<std::uint8_t> bytes = TinyMesh();
   // Make M_MESH's stored length wrong without touching the content.

@@ -35,7 +35,10 @@ std::vector<std::uint16_t> CanonicalSubmeshOrder(const model::SubMesh& sm) {
 }
 
 std::vector<std::uint16_t> CanonicalGeometryOrder(const model::VertexData& vd) {
-  std::vector<std::uint16_t> order{M_GEOMETRY_VERTEX_DECLARATION};
+  // Ogre writes the declaration first; a geometry without elements may have none at all, and
+  // then writing an empty one would add a chunk the file did not have.
+  std::vector<std::uint16_t> order;
+  if (!vd.elements.empty()) order.push_back(M_GEOMETRY_VERTEX_DECLARATION);
   order.insert(order.end(), vd.buffers.size(), M_GEOMETRY_VERTEX_BUFFER);
   return order;
 }
