@@ -227,6 +227,15 @@ TEST(OgreBinaryRobustness, GeometryWithoutDeclarationStaysWithout) {
   for (const ob::ChunkSpan& c : map) EXPECT_NE(c.id, ob::M_GEOMETRY_VERTEX_DECLARATION);
   EXPECT_EQ(testing::FirstDifference(bytes, ob::Write(*b, o, diag).value()), "");
   EXPECT_TRUE(b->submeshes[0].geometry->child_order.empty());
+  // And the other way round: an empty declaration chunk that is there stays there.
+  a.submeshes[0].geometry->child_order = {ob::M_GEOMETRY_VERTEX_DECLARATION};
+  bytes = ob::Write(a, o, diag).value();
+  map.clear();
+  Result<model::Asset> c = ob::Read(bytes, diag, ro);
+  ASSERT_TRUE(c.ok()) << c.status().ToString();
+  EXPECT_EQ(c->submeshes[0].geometry->child_order,
+            std::vector<std::uint16_t>{ob::M_GEOMETRY_VERTEX_DECLARATION});
+  EXPECT_EQ(testing::FirstDifference(bytes, ob::Write(*c, o, diag).value()), "");
 }
 
 TEST(OgreBinaryRobustness, IgnoreLengthsAcceptsWhatOgreAccepts) {

@@ -2,6 +2,7 @@
 // Ogre binary .mesh writer for v1.100, v1.8, v1.41, v1.40 and v1.30 in either byte order.
 // Lengths are back-patched, so they are always exact. Converting between versions changes
 // only what the target cannot hold, and says so (one warning per kind of change).
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -331,7 +332,12 @@ Status Writer::WriteGeometry(const model::VertexData& vd) {
   Begin(M_GEOMETRY);
   out_.U32(vd.vertex_count);
   std::size_t next_buffer = 0;
-  for (std::uint16_t id : ResolveOrder(vd.child_order, CanonicalGeometryOrder(vd))) {
+  // An empty declaration is written only where the file had one (its place is in the order).
+  std::vector<std::uint16_t> available = CanonicalGeometryOrder(vd);
+  if (vd.elements.empty() && std::find(vd.child_order.begin(), vd.child_order.end(),
+                                       M_GEOMETRY_VERTEX_DECLARATION) != vd.child_order.end())
+    available.insert(available.begin(), M_GEOMETRY_VERTEX_DECLARATION);
+  for (std::uint16_t id : ResolveOrder(vd.child_order, available)) {
     if (id == M_GEOMETRY_VERTEX_DECLARATION) {
       Begin(M_GEOMETRY_VERTEX_DECLARATION);
       for (const model::VertexElement& e : vd.elements) {
