@@ -26,21 +26,15 @@ class Bytes {
     sink_.Text(s);
     sink_.U8('\n');
   }
-  void Begin(std::uint16_t id) {
-    open_.push_back(sink_.size());
-    sink_.U16(id);
-    sink_.U32(0);
-  }
+  void Begin(std::uint16_t id) { sink_.BeginChunk(id); }
   void End() {
-    std::size_t at = open_.back();
-    open_.pop_back();
-    sink_.PatchU32(at + 2, static_cast<std::uint32_t>(sink_.size() - at));
+    std::uint16_t id = 0;
+    ASSERT_TRUE(sink_.EndChunk(id));
   }
   std::vector<std::uint8_t> Take() { return sink_.Take(); }
 
  private:
   ByteSink sink_;
-  std::vector<std::size_t> open_;
 };
 
 std::vector<std::uint8_t> LegacyMesh(const std::string& version) {

@@ -97,15 +97,12 @@ class Writer {
 
  private:
   // --- chunks ---
-  void Begin(std::uint16_t id) {
-    open_.push_back(out_.size());
-    out_.U16(id);
-    out_.U32(0);
-  }
+  void Begin(std::uint16_t id) { out_.BeginChunk(id); }
+  // A chunk over 4 GiB cannot be stored; Run fails at the end instead of writing a wrong
+  // length.
   void End() {
-    const std::size_t start = open_.back();
-    open_.pop_back();
-    out_.PatchU32(start + 2, static_cast<std::uint32_t>(out_.size() - start));
+    std::uint16_t id = 0;
+    if (!out_.EndChunk(id)) too_large_ = true;
   }
   void CStr(const std::string& s) {
     out_.Text(s);
@@ -131,7 +128,7 @@ class Writer {
   WriteOptions options_;
   Diagnostics& diag_;
   ByteSink out_;
-  std::vector<std::size_t> open_;
+  bool too_large_ = false;
   std::vector<WrittenMaterial> materials_;
   std::map<std::string, std::uint32_t> material_index_;  // source name -> written
   UniqueNames object_names_;
@@ -708,6 +705,7 @@ Result<std::vector<std::uint8_t>> Writer::Run() {
   if (positions_rounded_)
     diag_.Warn("positions", std::to_string(positions_rounded_) +
                                 " position components rounded to 32-bit floats");
+  if (too_large_) return Processing("a .3ds chunk would be larger than 4 GiB");
   return out_.Take();
 }
 

@@ -153,20 +153,11 @@ class Writer {
   Result<std::vector<std::uint8_t>> Run();
 
  private:
-  void Begin(std::uint16_t id) {
-    open_.push_back(out_.size());
-    out_.U16(id);
-    out_.U32(0);
-  }
+  void Begin(std::uint16_t id) { out_.BeginChunk(id); }
   Status End() {
-    std::size_t at = open_.back();
-    open_.pop_back();
-    std::size_t len = out_.size() - at;
-    if (len > std::numeric_limits<std::uint32_t>::max())
-      return Inconsistent(std::string(ChunkName(LoadUnsigned<std::uint16_t>(
-                              out_.bytes().data() + at, out_.order()))) +
-                          " is larger than 4 GiB");
-    out_.PatchU32(at + 2, static_cast<std::uint32_t>(len));
+    std::uint16_t id = 0;
+    if (!out_.EndChunk(id))
+      return Inconsistent(std::string(ChunkName(id)) + " is larger than 4 GiB");
     return Status::Ok();
   }
   Status String(const std::string& s, const char* what) {
@@ -208,7 +199,6 @@ class Writer {
   const VersionTraits& v_;
   ByteSink out_;
   Diagnostics& diag_;
-  std::vector<std::size_t> open_;
   bool warned_pose_normals_ = false;
   bool warned_morph_normals_ = false;
 };

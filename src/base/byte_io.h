@@ -156,6 +156,25 @@ class ByteSink {
   std::vector<std::uint8_t>& bytes() { return bytes_; }
   std::vector<std::uint8_t> Take() { return std::move(bytes_); }
 
+  // The chunk framing of the Ogre and 3DS formats: a u16 id and a u32 length that counts the
+  // whole chunk (these 6 bytes and everything nested), patched when the chunk is closed.
+  void BeginChunk(std::uint16_t id) {
+    open_.push_back(bytes_.size());
+    U16(id);
+    U32(0);
+  }
+  // Closes the innermost chunk and gives its id; false (length left 0) when the chunk is too
+  // large for a u32.
+  bool EndChunk(std::uint16_t& id) {
+    const std::size_t at = open_.back();
+    open_.pop_back();
+    id = LoadUnsigned<std::uint16_t>(bytes_.data() + at, order_);
+    const std::size_t len = bytes_.size() - at;
+    if (len > 0xFFFFFFFFu) return false;
+    PatchU32(at + 2, static_cast<std::uint32_t>(len));
+    return true;
+  }
+
  private:
   template <typename T>
   void Put(T v) {
@@ -166,6 +185,7 @@ class ByteSink {
 
   std::vector<std::uint8_t> bytes_;
   ByteOrder order_;
+  std::vector<std::size_t> open_;  // starts of the open chunks
 };
 
 // "0x1a3c"
