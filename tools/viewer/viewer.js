@@ -47,7 +47,11 @@ function fail(message) {
   document.title = `${TITLE}error: ${text}`;
 }
 
-window.addEventListener('error', (event) => fail(event.message || messageOf(event.error)));
+window.addEventListener('error', (event) => {
+  // A browser notice, not a failure of the page.
+  if (String(event.message).startsWith('ResizeObserver loop')) return;
+  fail(event.message || messageOf(event.error));
+});
 window.addEventListener('unhandledrejection', (event) => fail(messageOf(event.reason)));
 
 // The URLs to show, in order: ?a= then ?b=.
