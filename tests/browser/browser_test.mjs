@@ -15,7 +15,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import {
-  CORPUS_MESHES, NO_DRACO_MESH, VIEWER_DIR, WARNING_MESHES, checkPublishedFile, parseOptions,
+  CORPUS_MESHES, EXPECTED_WARNINGS, NO_DRACO_MESH, VIEWER_DIR, checkPublishedFile, parseOptions,
   publish, requireFromViewer, stem,
 } from './common.mjs';
 import { startServer, waitUntilAnswers } from './static_server.mjs';
@@ -277,8 +277,10 @@ async function main() {
     const problems = checkPublishedFile(glb, published.report, { draco: job.draco });
     const stderr = published.result.stderr.trim();
     if (stderr) console.log(`      ${label}: ${stderr.split('\n').join('\n      ')}`);
-    if (WARNING_MESHES.has(job.mesh) && !/warn/i.test(stderr)) {
-      problems.push(`expected a warning on stderr (skinned mesh), got ${JSON.stringify(stderr)}`);
+    const warning = EXPECTED_WARNINGS.get(job.mesh);
+    if (warning && !warning.test(stderr)) {
+      problems.push(`expected a warning matching ${warning} on stderr (skinned mesh), got ` +
+        `${JSON.stringify(stderr)}`);
     }
     record(`${label}: report and glTF structure (${published.report.triangles} triangles, ` +
       `${published.report.meshes?.length} meshes, ${fs.statSync(glb).size} bytes)`, problems);

@@ -41,9 +41,10 @@ export const CORPUS_MESHES = [
 // The mesh whose output also goes through `publish --no-draco` in the browser test.
 export const NO_DRACO_MESH = 'PCZAppMedia_ROOM_NX.mesh';
 
-// The meshes publish must warn about (skinned: glTF output carries no skeleton). Ninja is
-// skinned too; its messages are printed, not asserted.
-export const WARNING_MESHES = new Set(['models_robot.mesh']);
+// The meshes publish must warn about, and what the warning must mention: robot is skinned
+// and the glTF output carries no skeleton. Ninja is skinned too; its messages are printed,
+// not asserted.
+export const EXPECTED_WARNINGS = new Map([['models_robot.mesh', /warning.*(skin|skeleton|bone)/i]]);
 
 export const DRACO_EXTENSION = 'KHR_draco_mesh_compression';
 
