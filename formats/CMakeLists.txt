@@ -13,6 +13,10 @@ add_library(meshpress_formats
   max3ds/reader.cc
   max3ds/smoothing.cc
   max3ds/writer.cc
+  draco/draco_mesh.cc
+  draco/drc.cc
+  gltf/glb.cc
+  publish.cc
 )
 add_library(meshpress::formats ALIAS meshpress_formats)
 target_include_directories(meshpress_formats PUBLIC ${PROJECT_SOURCE_DIR})
@@ -20,3 +24,11 @@ find_package(tinyxml2 REQUIRED)
 find_package(FastFloat REQUIRED)
 target_link_libraries(meshpress_formats PUBLIC meshpress::core
   PRIVATE meshpress_warnings tinyxml2::tinyxml2 FastFloat::fast_float)
+
+# Draco (Debian's shared libdraco) for .drc and .glb; its glTF headers include Eigen and
+# tinygltf. Only the three Draco translation units see these headers.
+find_package(draco REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+target_link_libraries(meshpress_formats PRIVATE draco::draco Eigen3::Eigen)
+target_compile_definitions(meshpress_formats PRIVATE
+  MESHPRESS_VERSION_STRING="${PROJECT_VERSION}")

@@ -29,6 +29,10 @@ struct WriteOptions {
   std::string version;
   std::optional<ByteOrder> byte_order;
   bool axis_conversion = true;  // see ReadOptions::axis_conversion
+  // .drc/.glb: Draco compression (a .glb without it is plain glTF) and the largest position
+  // error quantization may introduce, in model units (<= 0: 1e-4 of the box diagonal).
+  bool draco = true;
+  double max_error = 0;
 };
 
 struct Format {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cctype>
 
+#include "formats/draco/drc.h"
+#include "formats/gltf/gltf.h"
 #include "formats/max3ds/max3ds.h"
 #include "formats/ogre_binary/ogre_binary.h"
 #include "formats/ogre_binary/versions.h"
@@ -64,11 +66,51 @@ Result<std::vector<std::uint8_t>> WriteMax3ds(const model::Asset& asset,
   return max3ds::Write(asset, o, diag);
 }
 
+draco_io::WebWriteOptions WebOptions(const WriteOptions& options) {
+  draco_io::WebWriteOptions o;
+  o.compress = options.draco;
+  o.max_error = options.max_error;
+  return o;
+}
+
+Status RejectBinaryOptions(const WriteOptions& options, const char* what) {
+  if (!options.version.empty() || options.byte_order)
+    return Status(ErrorCode::kUnsupported,
+                  std::string("--format-version and --endian do not apply to ") + what);
+  return Status();
+}
+
+Result<model::Asset> ReadDrc(std::span<const std::uint8_t> bytes, Diagnostics& diag,
+                             const ReadOptions&) {
+  return drc::Read(bytes, diag);
+}
+
+Result<std::vector<std::uint8_t>> WriteDrc(const model::Asset& asset, const WriteOptions& options,
+                                           Diagnostics& diag) {
+  RETURN_IF_ERROR(RejectBinaryOptions(options, ".drc"));
+  if (!options.draco)
+    return Status(ErrorCode::kUnsupported, "a .drc file is always Draco-compressed (--no-draco)");
+  return drc::Write(asset, WebOptions(options), diag);
+}
+
+Result<model::Asset> ReadGlb(std::span<const std::uint8_t> bytes, Diagnostics& diag,
+                             const ReadOptions&) {
+  return gltf::Read(bytes, diag);
+}
+
+Result<std::vector<std::uint8_t>> WriteGlb(const model::Asset& asset, const WriteOptions& options,
+                                           Diagnostics& diag) {
+  RETURN_IF_ERROR(RejectBinaryOptions(options, ".glb"));
+  return gltf::Write(asset, WebOptions(options), diag);
+}
+
 const std::vector<Format>& Registry() {
   static const std::vector<Format> kFormats = {
       {"ogre-mesh", {".mesh"}, &ogre_binary::Probe, &ReadOgreBinary, &WriteOgreBinary},
       {"ogre-xml", {".mesh.xml", ".xml"}, &ogre_xml::Probe, &ReadOgreXml, &WriteOgreXml},
       {"3ds", {".3ds"}, &max3ds::Probe, &ReadMax3ds, &WriteMax3ds},
+      {"drc", {".drc"}, &drc::Probe, &ReadDrc, &WriteDrc},
+      {"glb", {".glb"}, &gltf::Probe, &ReadGlb, &WriteGlb},
   };
   return kFormats;
 }

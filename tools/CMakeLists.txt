@@ -6,6 +6,7 @@ add_executable(meshpress
   meshpress/cmd_info.cc
   meshpress/cmd_diff.cc
   meshpress/cmd_optimize.cc
+  meshpress/cmd_publish.cc
   meshpress/cmd_records.cc
 )
 target_compile_definitions(meshpress PRIVATE MESHPRESS_VERSION="${PROJECT_VERSION}")

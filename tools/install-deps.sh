@@ -13,13 +13,17 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # the optimizer: constrained Delaunay triangulation with exact predicates
   libcgal-dev libgmp-dev libmpfr-dev
+  # web delivery: Draco (its glTF headers need Eigen and tinygltf)
+  libdraco-dev libeigen3-dev libtinygltf-dev nlohmann-json3-dev
   # fuzzing (libFuzzer) and sanitizers with clang
   clang libclang-rt-14-dev
   # real clients the tests check our output against
-  ogre-1.12-tools assimp-utils lib3ds-dev
+  ogre-1.12-tools assimp-utils lib3ds-dev draco
+  # the browser test (tools/viewer): Debian's Chromium, driven by playwright-core from npm
+  chromium nodejs
 )
 if [[ "${1:-}" == "--bench" ]]; then
-  packages+=(hyperfine time libmeshoptimizer-dev blender)
+  packages+=(hyperfine time libmeshoptimizer-dev blender gltfpack)
 fi
 
 export DEBIAN_FRONTEND=noninteractive
@@ -27,8 +31,19 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+if [[ $(id -u) -ne 0 ]]; then SUDO=sudo; else SUDO=; fi
 if ((${#missing[@]})); then
-  if [[ $(id -u) -ne 0 ]]; then SUDO=sudo; else SUDO=; fi
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# npm packages of the viewer and the browser test (three, playwright-core, gltf-validator),
+# exactly as package-lock.json pins them. Never a browser download: Chromium is Debian's.
+# (Debian's nodejs comes without npm; NodeSource's has it built in and conflicts with Debian's.)
+if ! command -v npm >/dev/null; then
+  $SUDO apt-get install -y -qq --no-install-recommends npm
+fi
+viewer="$(dirname "$0")/viewer"
+if [[ -f "$viewer/package-lock.json" ]]; then
+  (cd "$viewer" && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
 fi

@@ -56,5 +56,6 @@ void AddInfoCommand(CLI::App& app, int& exit_code);
 void AddDiffCommand(CLI::App& app, int& exit_code);
 void AddRecordsCommand(CLI::App& app, int& exit_code);
 void AddOptimizeCommand(CLI::App& app, int& exit_code);
+void AddPublishCommand(CLI::App& app, int& exit_code);
 
 }  // namespace meshpress::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   cli::AddDiffCommand(app, exit_code);
   cli::AddRecordsCommand(app, exit_code);
   cli::AddOptimizeCommand(app, exit_code);
+  cli::AddPublishCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

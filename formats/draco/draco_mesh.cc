@@ -1,0 +1,463 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Asset <-> draco::Mesh: the attributes a web mesh has, and an honest list of what it lacks.
+#include "formats/draco/draco_mesh.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <unordered_map>
+
+#include "draco/attributes/geometry_attribute.h"
+#include "draco/attributes/point_attribute.h"
+#include "draco/mesh/mesh.h"
+#include "model/vertex_format.h"
+#include "records/triangle_records.h"
+
+namespace meshpress::formats::draco_io {
+namespace {
+
+using draco::GeometryAttribute;
+
+int AddAttribute(draco::Mesh& mesh, GeometryAttribute::Type type, int components,
+                 draco::DataType data_type, bool normalized, std::uint32_t count) {
+  GeometryAttribute ga;
+  const int size = static_cast<int>(draco::DataTypeLength(data_type)) * components;
+  ga.Init(type, nullptr, static_cast<std::uint8_t>(components), data_type, normalized, size, 0);
+  return mesh.AddAttribute(ga, /*identity_mapping=*/true, count);
+}
+
+std::array<double, 3> Normalized(std::array<double, 3> n, bool& changed) {
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (len == 0 || !std::isfinite(len)) {
+    changed = true;
+    return {0, 0, 1};
+  }
+  if (std::fabs(len - 1) > 1e-6) changed = true;
+  return {n[0] / len, n[1] / len, n[2] / len};
+}
+
+bool IsTriangles(std::uint16_t op) {
+  return op == model::kTriangleList || op == model::kTriangleStrip || op == model::kTriangleFan;
+}
+
+bool IsPackedColour(std::uint16_t type) {
+  return type == model::kColour || type == model::kColourArgb || type == model::kColourAbgr ||
+         type == model::kUByte4Norm;
+}
+
+// Asset-level content that no Draco mesh / glTF primitive of ours carries.
+void WarnAssetLosses(const model::Asset& asset, std::string_view format, Diagnostics& diag) {
+  const std::string f(format);
+  bool skinned = asset.skeleton.has_value() || !asset.shared_bone_assignments.empty();
+  for (const model::SubMesh& sm : asset.submeshes) skinned |= !sm.bone_assignments.empty();
+  if (skinned)
+    diag.Warn("skinning", "skeleton link and bone assignments are not written to " + f +
+                              " (the mesh is written in its bind pose)");
+  if (asset.poses && !asset.poses->empty())
+    diag.Warn("poses", std::to_string(asset.poses->size()) + " pose(s) are not written to " + f);
+  if (asset.animations && !asset.animations->empty()) {
+    bool morph = false, pose = false;
+    for (const model::Animation& a : *asset.animations)
+      for (const model::AnimationTrack& t : a.tracks) (t.type == 1 ? morph : pose) = true;
+    std::string kinds = morph && pose ? "morph and pose" : morph ? "morph" : "pose";
+    diag.Warn("animations", std::to_string(asset.animations->size()) + " " + kinds +
+                                " animation(s) are not written to " + f);
+  }
+  if (asset.lod && !asset.lod->levels.empty())
+    diag.Warn("lod", std::to_string(asset.lod->levels.size()) +
+                         " LOD level(s) are not written to " + f + " (only the full detail)");
+  if (asset.edge_lists && !asset.edge_lists->empty())
+    diag.Warn("edge_lists", "edge lists are not written to " + f);
+  if (!asset.extremes.empty())
+    diag.Warn("extremes", "submesh extremes (sorting points) are not written to " + f);
+  if (!asset.opaque_chunks.empty())
+    diag.Warn("unknown_chunks", std::to_string(asset.opaque_chunks.size()) +
+                                    " unknown chunk(s) kept from the input are not written to " +
+                                    f);
+  std::size_t aliases = 0;
+  for (const model::SubMesh& sm : asset.submeshes) aliases += sm.texture_aliases.size();
+  if (aliases)
+    diag.Warn("texture_aliases",
+              std::to_string(aliases) + " texture alias(es) are not written to " + f);
+}
+
+}  // namespace
+
+double GridSpacing(double max_error) { return 2.0 * max_error / std::sqrt(3.0) * (1 - 1e-5); }
+
+double DefaultMaxError(const model::Asset& asset) {
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (const model::SubMesh& sm : asset.submeshes) {
+    const model::VertexData* g = asset.GeometryOf(sm);
+    if (g == nullptr || !IsTriangles(sm.operation_or_default())) continue;
+    const model::VertexElement* pos = g->FindElement(model::kPosition);
+    if (pos == nullptr) continue;
+    for (const auto& t : records::SubmeshTriangles(sm, asset))
+      for (std::uint32_t v : t) {
+        const std::uint8_t* p = g->ElementBytes(*pos, v);
+        if (p == nullptr) continue;
+        auto x = model::DecodeElement(pos->type, p);
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min(lo[k], x[k]);
+          hi[k] = std::max(hi[k], x[k]);
+        }
+      }
+  }
+  if (!(lo[0] <= hi[0])) return 0;
+  const double d = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+  return 1e-4 * d;
+}
+
+Result<std::vector<SubmeshMesh>> ToDracoMeshes(const model::Asset& asset, VOrigin v_origin,
+                                               std::string_view format, Diagnostics& diag) {
+  WarnAssetLosses(asset, format, diag);
+  const std::string f(format);
+  std::unordered_map<std::uint16_t, std::string> names;
+  if (asset.submesh_names)
+    for (const model::SubMeshName& n : *asset.submesh_names) names[n.index] = n.name;
+
+  std::vector<SubmeshMesh> out;
+  std::size_t renormalized = 0;
+  for (std::size_t si = 0; si < asset.submeshes.size(); ++si) {
+    const model::SubMesh& sm = asset.submeshes[si];
+    const std::string label = "submesh " + std::to_string(si);
+    const model::VertexData* g = asset.GeometryOf(sm);
+    const std::uint16_t op = sm.operation_or_default();
+    if (!IsTriangles(op)) {
+      diag.Warn("operation", label + " is a " + model::OperationName(op) + ", which " + f +
+                                 " output does not carry (only triangles)");
+      continue;
+    }
+    const model::VertexElement* pos = g ? g->FindElement(model::kPosition) : nullptr;
+    if (pos == nullptr) {
+      diag.Warn("geometry", label + " has no positions and is not written to " + f);
+      continue;
+    }
+    // The vertices the triangles use, in order of first use; references beyond the vertex
+    // count (invalid) drop their triangle.
+    std::vector<std::array<std::uint32_t, 3>> tris = records::SubmeshTriangles(sm, asset);
+    std::vector<std::uint32_t> remap(g->vertex_count, UINT32_MAX), used;
+    std::size_t dropped = 0;
+    std::vector<std::array<std::uint32_t, 3>> faces;
+    faces.reserve(tris.size());
+    for (const auto& t : tris) {
+      if (t[0] >= g->vertex_count || t[1] >= g->vertex_count || t[2] >= g->vertex_count) {
+        ++dropped;
+        continue;
+      }
+      std::array<std::uint32_t, 3> face{};
+      for (int k = 0; k < 3; ++k) {
+        if (remap[t[k]] == UINT32_MAX) {
+          remap[t[k]] = static_cast<std::uint32_t>(used.size());
+          used.push_back(t[k]);
+        }
+        face[k] = remap[t[k]];
+      }
+      faces.push_back(face);
+    }
+    if (dropped)
+      diag.Warn("indices", label + ": " + std::to_string(dropped) +
+                               " triangle(s) referring beyond the vertex count are not written");
+    const std::uint32_t n = static_cast<std::uint32_t>(used.size());
+
+    auto mesh = std::make_unique<draco::Mesh>();
+    mesh->set_num_points(n);
+    for (const auto& face : faces)
+      mesh->AddFace(
+          {draco::PointIndex(face[0]), draco::PointIndex(face[1]), draco::PointIndex(face[2])});
+
+    // Sort the elements into what we carry and what we warn about.
+    const model::VertexElement* normal = nullptr;
+    const model::VertexElement* diffuse = nullptr;
+    const model::VertexElement* tangent = nullptr;
+    const model::VertexElement* binormal = nullptr;
+    std::vector<const model::VertexElement*> uvs;
+    for (const model::VertexElement& e : g->elements) {
+      switch (e.semantic) {
+        case model::kPosition:
+          if (&e != pos)
+            diag.Warn("vertex_elements",
+                      label + ": a second position element is not written to " + f);
+          break;
+        case model::kNormal:
+          if (normal == nullptr) normal = &e;
+          break;
+        case model::kDiffuse:
+          if (diffuse == nullptr) diffuse = &e;
+          break;
+        case model::kTangent:
+          if (tangent == nullptr) tangent = &e;
+          break;
+        case model::kBinormal:
+          binormal = &e;
+          break;
+        case model::kTexCoord:
+          if (model::TypeInfo(e.type).components == 2)
+            uvs.push_back(&e);
+          else
+            diag.Warn("vertex_elements",
+                      label + ": texture coordinate set " + std::to_string(e.index) + " has " +
+                          std::to_string(model::TypeInfo(e.type).components) + " components; " + f +
+                          " carries 2-component sets only");
+          break;
+        case model::kBlendWeights:
+        case model::kBlendIndices:
+          break;  // part of the skinning warning
+        default:
+          diag.Warn("vertex_elements", label + ": vertex element " +
+                                           std::string(model::SemanticName(e.semantic)) +
+                                           " is not written to " + f);
+      }
+    }
+    std::stable_sort(uvs.begin(), uvs.end(), [](auto* a, auto* b) { return a->index < b->index; });
+    if (binormal && !tangent)
+      diag.Warn("vertex_elements", label + ": binormals without tangents are not written to " + f);
+    else if (binormal)
+      diag.Note("vertex_elements",
+                label + ": binormals become the tangent's handedness (w) in " + f);
+
+    auto decode = [&](const model::VertexElement& e, std::uint32_t v) {
+      return model::DecodeElement(e.type, g->ElementBytes(e, v));
+    };
+    {
+      const int id =
+          AddAttribute(*mesh, GeometryAttribute::POSITION, 3, draco::DT_FLOAT32, false, n);
+      draco::PointAttribute* pa = mesh->attribute(id);
+      for (std::uint32_t i = 0; i < n; ++i) {
+        auto p = decode(*pos, used[i]);
+        const float x[3] = {static_cast<float>(p[0]), static_cast<float>(p[1]),
+                            static_cast<float>(p[2])};
+        pa->SetAttributeValue(draco::AttributeValueIndex(i), x);
+      }
+    }
+    if (normal) {
+      const int id = AddAttribute(*mesh, GeometryAttribute::NORMAL, 3, draco::DT_FLOAT32, false, n);
+      draco::PointAttribute* pa = mesh->attribute(id);
+      for (std::uint32_t i = 0; i < n; ++i) {
+        auto d = decode(*normal, used[i]);
+        bool c = false;
+        auto u = Normalized({d[0], d[1], d[2]}, c);
+        if (c) ++renormalized;
+        const float x[3] = {static_cast<float>(u[0]), static_cast<float>(u[1]),
+                            static_cast<float>(u[2])};
+        pa->SetAttributeValue(draco::AttributeValueIndex(i), x);
+      }
+    }
+    for (const model::VertexElement* e : uvs) {
+      const int id =
+          AddAttribute(*mesh, GeometryAttribute::TEX_COORD, 2, draco::DT_FLOAT32, false, n);
+      draco::PointAttribute* pa = mesh->attribute(id);
+      for (std::uint32_t i = 0; i < n; ++i) {
+        auto t = decode(*e, used[i]);
+        const float x[2] = {static_cast<float>(t[0]),
+                            static_cast<float>(v_origin == VOrigin::kFlipped ? 1.0 - t[1] : t[1])};
+        pa->SetAttributeValue(draco::AttributeValueIndex(i), x);
+      }
+    }
+    if (diffuse) {
+      const bool bytes = IsPackedColour(diffuse->type);
+      const int id = AddAttribute(*mesh, GeometryAttribute::COLOR, 4,
+                                  bytes ? draco::DT_UINT8 : draco::DT_FLOAT32, bytes, n);
+      draco::PointAttribute* pa = mesh->attribute(id);
+      for (std::uint32_t i = 0; i < n; ++i) {
+        auto c = decode(*diffuse, used[i]);
+        if (bytes) {
+          std::uint8_t x[4];
+          for (int k = 0; k < 4; ++k)
+            x[k] = static_cast<std::uint8_t>(std::lround(std::clamp(c[k], 0.0, 1.0) * 255));
+          pa->SetAttributeValue(draco::AttributeValueIndex(i), x);
+        } else {
+          const float x[4] = {static_cast<float>(c[0]), static_cast<float>(c[1]),
+                              static_cast<float>(c[2]), static_cast<float>(c[3])};
+          pa->SetAttributeValue(draco::AttributeValueIndex(i), x);
+        }
+      }
+    }
+    if (tangent) {
+      const int id =
+          AddAttribute(*mesh, GeometryAttribute::TANGENT, 4, draco::DT_FLOAT32, false, n);
+      draco::PointAttribute* pa = mesh->attribute(id);
+      const int comps = model::TypeInfo(tangent->type).components;
+      for (std::uint32_t i = 0; i < n; ++i) {
+        auto t = decode(*tangent, used[i]);
+        bool c = false;
+        auto u = Normalized({t[0], t[1], t[2]}, c);
+        double w = comps >= 4 ? (t[3] < 0 ? -1.0 : 1.0) : 1.0;
+        if (comps < 4 && binormal && normal) {
+          auto nn = decode(*normal, used[i]);
+          auto b = decode(*binormal, used[i]);
+          const double cx = nn[1] * t[2] - nn[2] * t[1], cy = nn[2] * t[0] - nn[0] * t[2],
+                       cz = nn[0] * t[1] - nn[1] * t[0];
+          w = cx * b[0] + cy * b[1] + cz * b[2] < 0 ? -1.0 : 1.0;
+        }
+        const float x[4] = {static_cast<float>(u[0]), static_cast<float>(u[1]),
+                            static_cast<float>(u[2]), static_cast<float>(w)};
+        pa->SetAttributeValue(draco::AttributeValueIndex(i), x);
+      }
+    }
+
+    SubmeshMesh& s = out.emplace_back();
+    s.submesh = si;
+    auto it = names.find(static_cast<std::uint16_t>(si));
+    s.name = it != names.end() ? it->second : "submesh" + std::to_string(si);
+    s.material = sm.material;
+    mesh->SetName(s.name);
+    s.mesh = std::move(mesh);
+  }
+  if (renormalized)
+    diag.Warn("normals", std::to_string(renormalized) +
+                             " normal(s) were not unit length and are written normalized (" + f +
+                             " requires unit normals)");
+  return out;
+}
+
+Result<model::SubMesh> FromDracoMesh(const draco::Mesh& mesh, VOrigin v_origin, const double* m,
+                                     std::string material) {
+  const draco::PointAttribute* pos = mesh.GetNamedAttribute(GeometryAttribute::POSITION);
+  if (pos == nullptr || pos->num_components() < 3)
+    return InvalidInput("a Draco mesh has no 3-component positions");
+  const draco::PointAttribute* normal = mesh.GetNamedAttribute(GeometryAttribute::NORMAL);
+  const draco::PointAttribute* colour = mesh.GetNamedAttribute(GeometryAttribute::COLOR);
+  const draco::PointAttribute* tangent = mesh.GetNamedAttribute(GeometryAttribute::TANGENT);
+  std::vector<const draco::PointAttribute*> uvs;
+  for (int i = 0; i < mesh.NumNamedAttributes(GeometryAttribute::TEX_COORD); ++i)
+    uvs.push_back(mesh.GetNamedAttribute(GeometryAttribute::TEX_COORD, i));
+  if (normal && normal->num_components() < 3) normal = nullptr;
+  if (tangent && tangent->num_components() < 3) tangent = nullptr;
+
+  model::SubMesh sm;
+  sm.material = std::move(material);
+  model::VertexData& g = sm.geometry.emplace();
+  const std::uint32_t n = mesh.num_points();
+  g.vertex_count = n;
+  std::uint16_t offset = 0;
+  auto add = [&](std::uint16_t semantic, std::uint16_t type, std::uint16_t index) {
+    g.elements.push_back({0, type, semantic, offset, index});
+    offset = static_cast<std::uint16_t>(offset + model::TypeInfo(type).size);
+    return g.elements.back();
+  };
+  const model::VertexElement pe = add(model::kPosition, model::kFloat3, 0);
+  const model::VertexElement ne = normal ? add(model::kNormal, model::kFloat3, 0) : pe;
+  const bool byte_colour = colour && colour->data_type() == draco::DT_UINT8;
+  const model::VertexElement ce =
+      colour ? add(model::kDiffuse, byte_colour ? model::kColourAbgr : model::kFloat4, 0) : pe;
+  std::vector<model::VertexElement> ue;
+  for (std::size_t i = 0; i < uvs.size(); ++i)
+    ue.push_back(add(model::kTexCoord, model::kFloat2, static_cast<std::uint16_t>(i)));
+  const model::VertexElement te = tangent ? add(model::kTangent, model::kFloat4, 0) : pe;
+  model::VertexBuffer& buf = g.buffers.emplace_back();
+  buf.vertex_size = offset;
+  buf.data.resize(static_cast<std::size_t>(n) * offset);
+
+  // Transform: column-major m; normals by the inverse transpose of the upper 3x3.
+  double nm[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  if (m) {
+    const double a = m[0], b = m[4], c = m[8], d = m[1], e = m[5], f = m[9], gg = m[2], h = m[6],
+                 i = m[10];
+    const double det = a * (e * i - f * h) - b * (d * i - f * gg) + c * (d * h - e * gg);
+    if (det != 0) {
+      // Inverse transpose = cofactor matrix / det (row-major r,c below).
+      const double cof[9] = {e * i - f * h,    -(d * i - f * gg), d * h - e * gg,
+                             -(b * i - c * h), a * i - c * gg,    -(a * h - b * gg),
+                             b * f - c * e,    -(a * f - c * d),  a * e - b * d};
+      for (int k = 0; k < 9; ++k) nm[k] = cof[k] / det;
+    }
+  }
+  auto xform = [&](const float* p) -> std::array<double, 4> {
+    if (!m) return {p[0], p[1], p[2], 1};
+    return {m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12],
+            m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13],
+            m[2] * p[0] + m[6] * p[1] + m[10] * p[2] + m[14], 1};
+  };
+  auto xdir = [&](const float* p) -> std::array<double, 3> {
+    if (!m) return {p[0], p[1], p[2]};
+    std::array<double, 3> r = {nm[0] * p[0] + nm[1] * p[1] + nm[2] * p[2],
+                               nm[3] * p[0] + nm[4] * p[1] + nm[5] * p[2],
+                               nm[6] * p[0] + nm[7] * p[1] + nm[8] * p[2]};
+    const double len = std::hypot(r[0], r[1], r[2]);
+    if (len > 0)
+      for (double& x : r) x /= len;
+    return r;
+  };
+  for (std::uint32_t v = 0; v < n; ++v) {
+    const draco::PointIndex pi(v);
+    std::uint8_t* row = buf.data.data() + static_cast<std::size_t>(v) * offset;
+    float p[4] = {0, 0, 0, 0};
+    pos->ConvertValue<float>(pos->mapped_index(pi), 3, p);
+    model::EncodeElement(model::kFloat3, xform(p), row + pe.offset);
+    if (normal) {
+      normal->ConvertValue<float>(normal->mapped_index(pi), 3, p);
+      auto d = xdir(p);
+      model::EncodeElement(model::kFloat3, {d[0], d[1], d[2], 0}, row + ne.offset);
+    }
+    if (colour) {
+      float c[4] = {0, 0, 0, 1};
+      const int comps = std::min<int>(4, colour->num_components());
+      if (byte_colour && colour->normalized()) {
+        std::uint8_t b[4] = {0, 0, 0, 255};
+        colour->ConvertValue<std::uint8_t>(colour->mapped_index(pi),
+                                           static_cast<std::int8_t>(comps), b);
+        for (int k = 0; k < 4; ++k) c[k] = static_cast<float>(b[k]) / 255.0f;
+      } else {
+        colour->ConvertValue<float>(colour->mapped_index(pi), static_cast<std::int8_t>(comps), c);
+      }
+      model::EncodeElement(ce.type, {c[0], c[1], c[2], c[3]}, row + ce.offset);
+    }
+    for (std::size_t i = 0; i < uvs.size(); ++i) {
+      float t[2] = {0, 0};
+      uvs[i]->ConvertValue<float>(uvs[i]->mapped_index(pi), 2, t);
+      const double vv = v_origin == VOrigin::kFlipped ? 1.0 - static_cast<double>(t[1]) : t[1];
+      model::EncodeElement(model::kFloat2, {t[0], vv, 0, 0}, row + ue[i].offset);
+    }
+    if (tangent) {
+      float t[4] = {0, 0, 0, 1};
+      tangent->ConvertValue<float>(
+          tangent->mapped_index(pi),
+          static_cast<std::int8_t>(std::min<int>(4, tangent->num_components())), t);
+      auto d = xdir(t);
+      model::EncodeElement(model::kFloat4, {d[0], d[1], d[2], t[3]}, row + te.offset);
+    }
+  }
+  sm.index.is_32bit = n > 65535;
+  sm.index.indices.reserve(static_cast<std::size_t>(mesh.num_faces()) * 3);
+  for (draco::FaceIndex fi(0); fi < mesh.num_faces(); ++fi) {
+    const draco::Mesh::Face& face = mesh.face(fi);
+    for (int k = 0; k < 3; ++k) sm.index.indices.push_back(face[k].value());
+  }
+  return sm;
+}
+
+void AddSubmeshName(model::Asset& asset, std::uint16_t index, std::string name) {
+  if (!asset.submesh_names) asset.submesh_names.emplace();
+  asset.submesh_names->push_back({index, std::move(name)});
+}
+
+void ComputeBounds(model::Asset& asset) {
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  double r2 = 0;
+  auto visit = [&](const model::VertexData& g) {
+    const model::VertexElement* pos = g.FindElement(model::kPosition);
+    if (pos == nullptr) return;
+    for (std::uint32_t v = 0; v < g.vertex_count; ++v) {
+      auto p = model::DecodeElement(pos->type, g.ElementBytes(*pos, v));
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], p[k]);
+        hi[k] = std::max(hi[k], p[k]);
+      }
+      r2 = std::max(r2, p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    }
+  };
+  if (asset.shared_geometry) visit(*asset.shared_geometry);
+  for (const model::SubMesh& sm : asset.submeshes)
+    if (sm.geometry) visit(*sm.geometry);
+  model::Bounds& b = asset.bounds.emplace();
+  for (int k = 0; k < 3; ++k) {
+    b.min[k] = static_cast<float>(lo[k] <= hi[k] ? lo[k] : 0);
+    b.max[k] = static_cast<float>(lo[k] <= hi[k] ? hi[k] : 0);
+  }
+  b.radius = static_cast<float>(std::sqrt(r2));
+}
+
+}  // namespace meshpress::formats::draco_io

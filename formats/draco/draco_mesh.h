@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Asset <-> draco::Mesh conversions shared by the .drc and .glb plug-ins. Draco headers
+// stay in the .cc files: this header only forward-declares draco::Mesh.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "base/diagnostics.h"
+#include "base/status.h"
+#include "model/asset.h"
+
+namespace draco {
+class Mesh;
+}
+
+namespace meshpress::formats::draco_io {
+
+// Options of the Draco-based writers (.drc, .glb).
+struct WebWriteOptions {
+  bool compress = true;  // Draco-compress (a .glb without it is plain glTF)
+  // Largest position error in model units that quantization may introduce; <= 0 chooses
+  // 1e-4 of the bounding-box diagonal. All submeshes share one grid (crack-free).
+  double max_error = 0;
+  // Draco compression level 0..10 (10: smallest files, slowest encoder).
+  int compression_level = 10;
+};
+
+// The quantization grid spacing for `max_error`: a position moves by at most half a cell per
+// axis, so spacing = 2 * max_error / sqrt(3) (slightly less, for float rounding).
+double GridSpacing(double max_error);
+// The default max_error for `asset`: 1e-4 of its bounding-box diagonal (of every vertex
+// position that a triangle uses). 0 for an asset without triangles.
+double DefaultMaxError(const model::Asset& asset);
+
+// One triangle submesh as a Draco mesh.
+struct SubmeshMesh {
+  std::unique_ptr<draco::Mesh> mesh;
+  std::size_t submesh = 0;  // index in Asset::submeshes
+  std::string name;         // submesh name, or "submesh<i>"
+  std::string material;
+};
+
+// Whether V is flipped between our (Ogre's = glTF's) texture origin and the mesh: Draco's
+// glTF encoder writes 1 - v of the mesh's texture coordinates, so meshes for it are flipped.
+enum class VOrigin { kAsIs, kFlipped };
+
+// Every triangle list/strip/fan submesh as a Draco mesh of the vertices it uses: positions,
+// normals (unit length), texture coordinate sets of two components, diffuse colour (RGBA
+// bytes), tangents (4 components). One warning each for what a Draco mesh cannot carry
+// (point/line submeshes, skinning, poses, morph/pose animation, LOD, edge lists, other
+// vertex elements...), naming `format`.
+Result<std::vector<SubmeshMesh>> ToDracoMeshes(const model::Asset& asset, VOrigin v,
+                                               std::string_view format, Diagnostics& diag);
+
+// A Draco mesh (positions, normals, texture coordinates, colours, tangents) as a submesh
+// with its own float geometry; `transform` is a column-major 4x4 applied to positions
+// (normals and tangents by its inverse transpose), nullptr for none.
+Result<model::SubMesh> FromDracoMesh(const draco::Mesh& mesh, VOrigin v, const double* transform,
+                                     std::string material);
+
+// Appends a submesh name entry to `asset` (creating the name table).
+void AddSubmeshName(model::Asset& asset, std::uint16_t index, std::string name);
+// Bounds of every geometry's positions, as Ogre stores them (min, max, radius).
+void ComputeBounds(model::Asset& asset);
+
+}  // namespace meshpress::formats::draco_io

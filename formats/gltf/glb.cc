@@ -1,0 +1,310 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// .glb through Draco's Scene, GltfEncoder and GltfDecoder (the glTF side of libdraco).
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "draco/io/gltf_decoder.h"
+#include "draco/io/gltf_encoder.h"
+#include "draco/material/material.h"
+#include "draco/mesh/mesh.h"
+#include "draco/scene/scene.h"
+#include "formats/gltf/gltf.h"
+
+namespace meshpress::formats::gltf {
+namespace {
+
+// The scene's quantization grid: origin on a multiple of the spacing, 2^bits - 1 cells.
+struct Grid {
+  int bits = 11;
+  float lo[3] = {0, 0, 0};
+  float hi[3] = {0, 0, 0};
+};
+
+Result<Grid> SceneGrid(const std::vector<draco_io::SubmeshMesh>& parts, double spacing,
+                       double max_error) {
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (const draco_io::SubmeshMesh& p : parts) {
+    const draco::PointAttribute* pos =
+        p.mesh->GetNamedAttribute(draco::GeometryAttribute::POSITION);
+    for (std::uint32_t i = 0; i < p.mesh->num_points(); ++i) {
+      float x[3];
+      pos->GetValue(draco::AttributeValueIndex(i), x);
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], static_cast<double>(x[k]));
+        hi[k] = std::max(hi[k], static_cast<double>(x[k]));
+      }
+    }
+  }
+  Grid g;
+  double extent = 0;
+  double origin[3];
+  for (int k = 0; k < 3; ++k) {
+    origin[k] = std::floor(lo[k] / spacing) * spacing;
+    extent = std::max(extent, hi[k] - origin[k]);
+  }
+  g.bits = 1;
+  while (g.bits <= 30 && std::ldexp(1.0, g.bits) - 1 < std::ceil(extent / spacing)) ++g.bits;
+  if (g.bits > 30)
+    return Status(ErrorCode::kUnsupported,
+                  "--max-error " + std::to_string(max_error) +
+                      " needs more than 30 quantization bits for this model's extent");
+  const double range = spacing * (std::ldexp(1.0, g.bits) - 1);
+  for (int k = 0; k < 3; ++k) {
+    g.lo[k] = static_cast<float>(origin[k]);
+    g.hi[k] = static_cast<float>(origin[k] + range);
+  }
+  return g;
+}
+
+// Appends the grid box corners as two points that no face uses.
+void AddAnchors(draco::Mesh& mesh, const Grid& grid) {
+  const std::uint32_t n = mesh.num_points();
+  mesh.set_num_points(n + 2);
+  for (int i = 0; i < mesh.num_attributes(); ++i) {
+    draco::PointAttribute* a = mesh.attribute(i);
+    std::vector<std::uint8_t> copy(a->buffer()->data(),
+                                   a->buffer()->data() + a->buffer()->data_size());
+    const std::size_t stride = static_cast<std::size_t>(a->byte_stride());
+    a->Reset(n + 2);
+    std::memcpy(a->buffer()->data(), copy.data(), std::min(copy.size(), stride * n));
+    for (std::uint32_t k = 0; k < 2; ++k) {
+      if (a->attribute_type() == draco::GeometryAttribute::POSITION)
+        a->SetAttributeValue(draco::AttributeValueIndex(n + k), k == 0 ? grid.lo : grid.hi);
+      else  // any value: the point is dropped; repeat the first vertex's
+        a->SetAttributeValue(draco::AttributeValueIndex(n + k), copy.data());
+    }
+  }
+}
+
+// The GLB's JSON chunk and binary chunk.
+struct GlbChunks {
+  std::string json;
+  std::span<const std::uint8_t> bin;
+};
+
+std::optional<GlbChunks> SplitGlb(std::span<const std::uint8_t> glb) {
+  auto u32 = [&](std::size_t at) {
+    return static_cast<std::uint32_t>(glb[at]) | static_cast<std::uint32_t>(glb[at + 1]) << 8 |
+           static_cast<std::uint32_t>(glb[at + 2]) << 16 |
+           static_cast<std::uint32_t>(glb[at + 3]) << 24;
+  };
+  if (glb.size() < 20 || u32(16) != 0x4E4F534Au) return std::nullopt;
+  const std::size_t json_len = u32(12);
+  if (20 + json_len > glb.size()) return std::nullopt;
+  GlbChunks c;
+  c.json.assign(reinterpret_cast<const char*>(glb.data() + 20), json_len);
+  const std::size_t at = 20 + json_len;
+  if (at + 8 <= glb.size() && u32(at + 4) == 0x004E4942u) {
+    const std::size_t bin_len = u32(at);
+    if (at + 8 + bin_len <= glb.size()) c.bin = glb.subspan(at + 8, bin_len);
+  }
+  return c;
+}
+
+std::vector<std::uint8_t> JoinGlb(std::string json, std::span<const std::uint8_t> bin) {
+  while (json.size() % 4) json.push_back(' ');
+  std::vector<std::uint8_t> out;
+  auto put = [&](std::uint32_t v) {
+    for (int k = 0; k < 4; ++k) out.push_back(static_cast<std::uint8_t>(v >> (8 * k)));
+  };
+  const std::size_t bin_padded = (bin.size() + 3) / 4 * 4;
+  const std::size_t total = 12 + 8 + json.size() + (bin.empty() ? 0 : 8 + bin_padded);
+  out.reserve(total);
+  put(0x46546C67u);  // "glTF"
+  put(2);
+  put(static_cast<std::uint32_t>(total));
+  put(static_cast<std::uint32_t>(json.size()));
+  put(0x4E4F534Au);  // "JSON"
+  out.insert(out.end(), json.begin(), json.end());
+  if (!bin.empty()) {
+    put(static_cast<std::uint32_t>(bin_padded));
+    put(0x004E4942u);  // "BIN\0"
+    out.insert(out.end(), bin.begin(), bin.end());
+    out.resize(total, 0);
+  }
+  return out;
+}
+
+// Names us as the generator (Draco's encoder says "draco_decoder") and, for Draco-compressed
+// primitives, sets each POSITION accessor's min/max to what decoding gives (the encoder
+// counted the anchor points in).
+Status FinishJson(std::vector<std::uint8_t>& glb, bool compressed) {
+  std::optional<GlbChunks> chunks = SplitGlb(glb);
+  if (!chunks) return Status(ErrorCode::kUnsupported, "the Draco glTF encoder wrote no GLB");
+  nlohmann::ordered_json doc = nlohmann::ordered_json::parse(chunks->json, nullptr, false);
+  if (doc.is_discarded() || !doc.contains("meshes"))
+    return Status(ErrorCode::kUnsupported, "the Draco glTF encoder wrote unexpected JSON");
+  doc["asset"]["generator"] = "meshpress " MESHPRESS_VERSION_STRING;
+  if (compressed) {
+    draco::DecoderBuffer buffer;
+    buffer.Init(reinterpret_cast<const char*>(glb.data()), glb.size());
+    draco::GltfDecoder decoder;
+    auto decoded = decoder.DecodeFromBufferToScene(&buffer);
+    if (!decoded.ok())
+      return Status(ErrorCode::kUnsupported,
+                    "our .glb does not decode: " + decoded.status().error_msg_string());
+    const draco::Scene& scene = *decoded.value();
+    // The decoder turns the glTF meshes' primitives, in order, into the scene's meshes.
+    int next = 0;
+    for (auto& mesh : doc["meshes"])
+      for (auto& prim : mesh["primitives"]) {
+        if (next >= scene.NumMeshes())
+          return Status(ErrorCode::kUnsupported, "decoded scene has fewer meshes than the .glb");
+        const draco::Mesh& m = scene.GetMesh(draco::MeshIndex(next++));
+        const draco::PointAttribute* pos = m.GetNamedAttribute(draco::GeometryAttribute::POSITION);
+        float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+        for (std::uint32_t i = 0; i < m.num_points(); ++i) {
+          float x[3];
+          pos->GetMappedValue(draco::PointIndex(i), x);
+          for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], x[k]);
+            hi[k] = std::max(hi[k], x[k]);
+          }
+        }
+        auto& accessor = doc["accessors"][prim["attributes"]["POSITION"].get<std::size_t>()];
+        accessor["min"] = {lo[0], lo[1], lo[2]};
+        accessor["max"] = {hi[0], hi[1], hi[2]};
+      }
+  }
+  glb = JoinGlb(doc.dump(), chunks->bin);
+  return Status();
+}
+
+}  // namespace
+
+int Probe(std::span<const std::uint8_t> head) {
+  if (head.size() < 8 || std::memcmp(head.data(), "glTF", 4) != 0) return 0;
+  return head[4] == 2 && head[5] == 0 && head[6] == 0 && head[7] == 0 ? 100 : 0;
+}
+
+Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
+                                        const draco_io::WebWriteOptions& options,
+                                        Diagnostics& diag) {
+  // Draco's glTF encoder writes 1 - v of its meshes' texture coordinates (Draco keeps them
+  // with the origin at the bottom), and glTF shares Ogre's top-left origin: flip here.
+  ASSIGN_OR_RETURN(std::vector<draco_io::SubmeshMesh> parts,
+                   draco_io::ToDracoMeshes(asset, draco_io::VOrigin::kFlipped, ".glb", diag));
+  if (parts.empty()) return Status(ErrorCode::kUnsupported, "no triangles to write to .glb");
+
+  // One position grid for the whole scene. Draco 1.5.5's glTF encoder has no grid mode
+  // ("Grid quantization not implemented yet"): it quantizes each mesh within its own box. So
+  // every mesh gets the same two extra points, the corners of the scene's grid box, which no
+  // face uses: they fix each mesh's quantization box (hence one grid), and the encoder drops
+  // them as isolated points. The accessors' min/max are then corrected from the decoded file.
+  Grid grid;
+  if (options.compress) {
+    const double max_error =
+        options.max_error > 0 ? options.max_error : draco_io::DefaultMaxError(asset);
+    ASSIGN_OR_RETURN(
+        grid, SceneGrid(parts, draco_io::GridSpacing(max_error > 0 ? max_error : 1e-6), max_error));
+  }
+  draco::DracoCompressionOptions compression;
+  compression.compression_level = std::clamp(options.compression_level, 0, 10);
+  compression.quantization_position.SetQuantizationBits(grid.bits);
+  compression.quantization_bits_normal = 8;
+  compression.quantization_bits_tex_coord = 12;
+  compression.quantization_bits_color = 8;
+  compression.quantization_bits_tangent = 8;
+
+  std::map<std::string, const model::Material*> defined;
+  for (const model::Material& m : asset.materials) defined.emplace(m.name, &m);
+
+  draco::Scene scene;
+  std::map<std::string, int> material_index;
+  for (draco_io::SubmeshMesh& part : parts) {
+    auto [it, added] =
+        material_index.try_emplace(part.material, static_cast<int>(material_index.size()));
+    if (added) {
+      draco::Material* m = scene.GetMaterialLibrary().MutableMaterial(it->second);
+      m->SetName(part.material);
+      m->SetMetallicFactor(0.0f);  // Ogre's fixed-function materials are not metals
+      m->SetRoughnessFactor(1.0f);
+      auto d = defined.find(part.material);
+      if (d != defined.end() && d->second->diffuse) {
+        const auto& c = *d->second->diffuse;
+        m->SetColorFactor(draco::Vector4f(c[0], c[1], c[2], 1.0f));
+      }
+    }
+    part.mesh->SetCompressionEnabled(options.compress);
+    if (options.compress) {
+      AddAnchors(*part.mesh, grid);
+      part.mesh->SetCompressionOptions(compression);
+    }
+    const draco::MeshIndex mi = scene.AddMesh(std::move(part.mesh));
+    const draco::MeshGroupIndex gi = scene.AddMeshGroup();
+    draco::MeshGroup* group = scene.GetMeshGroup(gi);
+    group->SetName(part.name);
+    group->AddMeshInstance(draco::MeshGroup::MeshInstance(mi, it->second));
+    const draco::SceneNodeIndex ni = scene.AddNode();
+    scene.GetNode(ni)->SetName(part.name);
+    scene.GetNode(ni)->SetMeshGroupIndex(gi);
+    scene.AddRootNodeIndex(ni);
+  }
+
+  draco::GltfEncoder encoder;
+  draco::EncoderBuffer buffer;
+  draco::Status st = encoder.EncodeToBuffer(scene, &buffer);
+  if (!st.ok())
+    return Status(ErrorCode::kUnsupported, "Draco glTF encoder: " + st.error_msg_string());
+  std::vector<std::uint8_t> glb(buffer.data(), buffer.data() + buffer.size());
+  RETURN_IF_ERROR(FinishJson(glb, options.compress));
+  return glb;
+}
+
+Result<model::Asset> Read(std::span<const std::uint8_t> bytes, Diagnostics& diag) {
+  (void)diag;
+  if (Probe(bytes) == 0) return InvalidInput("not a glTF 2.0 binary (.glb) file", "offset 0x0");
+  draco::DecoderBuffer buffer;
+  buffer.Init(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  draco::GltfDecoder decoder;
+  auto decoded = decoder.DecodeFromBufferToScene(&buffer);
+  if (!decoded.ok())
+    return InvalidInput("Draco glTF decoder: " + decoded.status().error_msg_string());
+  const draco::Scene& scene = *decoded.value();
+
+  model::Asset asset;
+  asset.source.format = "glb";
+  std::map<std::string, bool> material_seen;
+  std::function<Status(draco::SceneNodeIndex, const Eigen::Matrix4d&)> visit =
+      [&](draco::SceneNodeIndex ni, const Eigen::Matrix4d& parent) -> Status {
+    const draco::SceneNode* node = scene.GetNode(ni);
+    const Eigen::Matrix4d world = parent * node->GetTrsMatrix().ComputeTransformationMatrix();
+    if (node->GetMeshGroupIndex() != draco::kInvalidMeshGroupIndex) {
+      const draco::MeshGroup* group = scene.GetMeshGroup(node->GetMeshGroupIndex());
+      const bool identity = world.isIdentity(0);
+      for (int k = 0; k < group->NumMeshInstances(); ++k) {
+        const auto& instance = group->GetMeshInstance(k);
+        const draco::Material* mat =
+            scene.GetMaterialLibrary().GetMaterial(instance.material_index);
+        std::string material_name = mat ? mat->GetName() : "";
+        ASSIGN_OR_RETURN(
+            model::SubMesh sm,
+            draco_io::FromDracoMesh(scene.GetMesh(instance.mesh_index), draco_io::VOrigin::kFlipped,
+                                    identity ? nullptr : world.data(), material_name));
+        std::string name = !group->GetName().empty() ? group->GetName() : node->GetName();
+        if (!name.empty())
+          draco_io::AddSubmeshName(asset, static_cast<std::uint16_t>(asset.submeshes.size()), name);
+        if (mat && !material_seen[material_name]) {
+          material_seen[material_name] = true;
+          model::Material& m = asset.materials.emplace_back();
+          m.name = material_name;
+          const draco::Vector4f c = mat->GetColorFactor();
+          m.diffuse = std::array<Float32, 3>{Float32(c[0]), Float32(c[1]), Float32(c[2])};
+        }
+        asset.submeshes.push_back(std::move(sm));
+      }
+    }
+    for (int c = 0; c < node->NumChildren(); ++c) RETURN_IF_ERROR(visit(node->Child(c), world));
+    return Status();
+  };
+  for (int r = 0; r < scene.NumRootNodes(); ++r)
+    RETURN_IF_ERROR(visit(scene.GetRootNodeIndex(r), Eigen::Matrix4d::Identity()));
+  draco_io::ComputeBounds(asset);
+  return asset;
+}
+
+}  // namespace meshpress::formats::gltf

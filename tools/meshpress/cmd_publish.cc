@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `meshpress publish IN OUT.glb|OUT.drc`: optimize losslessly, compress with Draco, measure.
+#include <CLI/CLI.hpp>
+#include <cctype>
+#include <cstdio>
+
+#include "base/file_io.h"
+#include "cli.h"
+#include "formats/publish.h"
+
+namespace meshpress::cli {
+
+void AddPublishCommand(CLI::App& app, int& exit_code) {
+  struct Args {
+    std::string in, out, report;
+    double max_error = 0;
+    bool no_optimize = false, no_draco = false, strict = false;
+    InputOptions input;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "publish",
+      "Optimize, then compress for the web: glTF .glb (KHR_draco_mesh_compression) "
+      "or Draco .drc; the decoded result's error is measured and reported");
+  cmd->add_option("IN", args->in, "Input file")->required();
+  cmd->add_option("OUT", args->out, "Output file: .glb or .drc")->required();
+  cmd->add_option("--max-error", args->max_error,
+                  "Largest position error quantization may introduce, in model units "
+                  "(default: 1e-4 of the bounding-box diagonal)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--no-optimize", args->no_optimize, "Skip the lossless coplanar merge");
+  cmd->add_flag("--no-draco", args->no_draco,
+                ".glb: plain glTF without Draco compression (exact floats)");
+  cmd->add_option("--report", args->report, "Write the JSON report to this file");
+  cmd->add_flag("--strict", args->strict,
+                "Refuse (exit 5, nothing written) when the output cannot carry part of the input");
+  AddInputOptions(cmd, args->input);
+  cmd->callback([args, &exit_code] {
+    Diagnostics diag;
+    Result<model::Asset> asset = LoadAsset(args->in, diag, args->input);
+    if (!asset.ok()) {
+      PrintWarnings(diag);
+      exit_code = Fail(asset.status(), true);
+      return;
+    }
+    std::string ext = args->out.size() >= 4 ? args->out.substr(args->out.size() - 4) : "";
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    publish::PublishOptions po;
+    po.optimize = !args->no_optimize;
+    po.draco = !args->no_draco;
+    po.max_error = args->max_error;
+    publish::PublishReport report;
+    Result<std::vector<std::uint8_t>> bytes = publish::Publish(*asset, ext, po, diag, report);
+    PrintWarnings(diag);
+    if (!bytes.ok()) {
+      exit_code = Fail(bytes.status(), false);
+      return;
+    }
+    if (args->strict && diag.HasLoss()) {
+      exit_code = Fail({ErrorCode::kStrict,
+                        "refused under --strict: the output would lose what the warnings name; "
+                        "nothing written"},
+                       false);
+      return;
+    }
+    if (Status s = WriteFileAtomic(args->out, *bytes); !s.ok()) {
+      exit_code = Fail(s, false);
+      return;
+    }
+    if (!args->report.empty()) {
+      std::string json = publish::ReportJson(report);
+      Status rs =
+          WriteFileAtomic(args->report, std::vector<std::uint8_t>(json.begin(), json.end()));
+      if (!rs.ok()) {
+        exit_code = Fail(rs, false);
+        return;
+      }
+    }
+    std::fprintf(
+        stderr,
+        "meshpress: publish: %llu triangles in %zu mesh(es), %llu bytes (%s), max error "
+        "%.3g achieved (%.3g requested, %.2g of the diagonal), %.3f s\n",
+        static_cast<unsigned long long>(report.triangles), report.meshes.size(),
+        static_cast<unsigned long long>(report.bytes), report.draco ? "Draco" : "uncompressed",
+        report.max_error_achieved, report.max_error_requested,
+        report.diagonal > 0 ? report.max_error_achieved / report.diagonal : 0.0, report.seconds);
+    exit_code = kExitOk;
+  });
+}
+
+}  // namespace meshpress::cli
