@@ -79,13 +79,18 @@ async function viewInBrowser(context, base, urls, screenshotPath) {
   page.on('console', (m) => {
     // SwiftShader's performance notes ('GL Driver Message ... GPU stall due to ReadPixels')
     // are no finding about the file.
-    if ((m.type() === 'error' || m.type() === 'warning') && !m.text().includes('GL Driver Message')) {
-      log.push(`console.${m.type()}: ${m.text()}`);
+    const kind = m.type();
+    if ((kind === 'error' || kind === 'warning') && !m.text().includes('GL Driver Message')) {
+      log.push(`console.${kind}: ${m.text()}`);
     }
   });
   page.on('pageerror', (error) => log.push(`page error: ${error.message}`));
-  page.on('requestfailed', (r) => log.push(`request failed: ${r.url()} (${r.failure()?.errorText})`));
-  page.on('response', (r) => { if (r.status() >= 400) log.push(`HTTP ${r.status()}: ${r.url()}`); });
+  page.on('requestfailed', (r) => {
+    log.push(`request failed: ${r.url()} (${r.failure()?.errorText})`);
+  });
+  page.on('response', (r) => {
+    if (r.status() >= 400) log.push(`HTTP ${r.status()}: ${r.url()}`);
+  });
   try {
     await page.setViewportSize({ width: 640 * urls.length, height: 560 });
     const query = urls.map((url, i) => `${'ab'[i]}=${encodeURIComponent(url)}`).join('&');
@@ -104,7 +109,7 @@ async function viewInBrowser(context, base, urls, screenshotPath) {
       skipTop: LABEL_BAND,
     });
     // A copy: closing the page aborts what is still open, which is no finding.
-    return { title, result, pixels, pngBytes: png.length, log: [...log] };
+    return { title, result, pixels, log: [...log] };
   } finally {
     await page.close();
   }
@@ -140,7 +145,8 @@ function compareWithReport(file, report, { draco }) {
       const n = Math.max(pageMeshes.length, reportMeshes.length);
       for (let i = 0; i < n; i++) {
         if (key(pageMeshes[i]) !== key(reportMeshes[i])) {
-          problems.push(`mesh ${i}: page ${key(pageMeshes[i])}, report ${key(reportMeshes[i])}`);
+          problems.push(`mesh ${i}: page ${key(pageMeshes[i]) ?? 'none'}, report ` +
+            `${key(reportMeshes[i]) ?? 'none'}`);
         }
       }
     }
@@ -187,8 +193,15 @@ async function checkInBrowser(context, base, entries, screenshotPath, verbose) {
       if (file.url !== entry.url) problems.push(`${prefix}page reports url ${file.url}`);
       for (const p of compareWithReport(file, entry.report, entry)) problems.push(prefix + p);
     });
+    // One mesh with and without Draco: the same meshes, materials and triangle counts.
+    if (entries.length === 2 && entries[0].mesh === entries[1].mesh) {
+      const [a, b] = view.result.files.map((f) => JSON.stringify(
+        f.meshes.map((m) => [m.name, m.material, m.triangles])));
+      if (a !== b) problems.push(`a and b are one mesh but differ: ${a} vs ${b}`);
+    }
     view.pixels.regions.forEach((region, i) => {
-      const where = entries.length > 1 ? `screenshot ${i === 0 ? 'left' : 'right'} half` : 'screenshot';
+      const where = entries.length > 1 ? `screenshot, ${i === 0 ? 'left' : 'right'} half`
+        : 'screenshot';
       if (region.foreground < MIN_FOREGROUND || region.colours < MIN_COLOURS) {
         problems.push(`${where} looks empty: ${(region.foreground * 100).toFixed(2)} % of ` +
           `pixels differ from the background, ${region.colours} colours (${screenshotPath})`);
@@ -306,8 +319,8 @@ async function main() {
 
     for (const c of cases) {
       const screenshot = path.join(out, `${c.name}.png`);
-      const { problems, notes, view, drawn: share } = await checkInBrowser(context, base, [c], screenshot,
-        options.verbose);
+      const { problems, notes, view, drawn: share } = await checkInBrowser(context, base, [c],
+        screenshot, options.verbose);
       const file = view.result?.files?.[0];
       const seen = file ? `${file.triangles} triangles, ${file.meshes.length} meshes, ` +
         `${file.materials.length} materials${file.draco ? ', Draco' : ''}` : view.title;

@@ -147,7 +147,8 @@ export function checkPublishedFile(glbPath, report, { draco }) {
   if (problems.length) return problems;
   const sum = report.meshes.reduce((total, m) => total + m.triangles, 0);
   if (sum !== report.triangles) {
-    problems.push(`report: meshes add up to ${sum} triangles, "triangles" says ${report.triangles}`);
+    problems.push(`report: meshes add up to ${sum} triangles, "triangles" says ` +
+      `${report.triangles}`);
   }
   const meshMaterials = [...new Set(report.meshes.map((m) => m.material))].sort();
   const listed = [...new Set(report.materials)].sort();

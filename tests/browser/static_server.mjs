@@ -36,7 +36,9 @@ export function startServer(mounts) {
     const prefix = Object.keys(mounts).find((p) => pathname.startsWith(p));
     if (!prefix) return send(404, 'not found\n');
     const root = path.resolve(mounts[prefix]);
-    const file = path.resolve(root, `.${path.posix.normalize(`/${pathname.slice(prefix.length)}`)}`);
+    // Normalised as an absolute path first, so that '..' cannot climb out of the mount.
+    const relative = path.posix.normalize(`/${pathname.slice(prefix.length)}`);
+    const file = path.resolve(root, `.${relative}`);
     if (file !== root && !file.startsWith(root + path.sep)) return send(404, 'not found\n');
     fs.stat(file, (error, stat) => {
       if (error || !stat.isFile()) return send(404, 'not found\n');

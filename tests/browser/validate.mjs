@@ -65,8 +65,9 @@ async function validate(validator, file) {
     const n = (shown.get(m.code) ?? 0) + 1;
     shown.set(m.code, n);
     if (n > SHOWN_PER_CODE) continue;
-    console.log(`        ${SEVERITY[m.severity] ?? m.severity} ${m.code}: ${m.message}` +
-      `${m.pointer ? ` (${m.pointer})` : ''}${m.offset !== undefined ? ` (offset ${m.offset})` : ''}`);
+    const where = `${m.pointer ? ` (${m.pointer})` : ''}` +
+      `${m.offset !== undefined ? ` (offset ${m.offset})` : ''}`;
+    console.log(`        ${SEVERITY[m.severity] ?? m.severity} ${m.code}: ${m.message}${where}`);
   }
   for (const [code, n] of shown) {
     if (n > SHOWN_PER_CODE) console.log(`        ... ${n - SHOWN_PER_CODE} more ${code}`);
