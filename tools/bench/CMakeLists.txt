@@ -13,3 +13,13 @@ if(MESHOPTIMIZER_LIBRARY)
 endif()
 add_executable(optimize_scale optimize_scale.cc)
 target_link_libraries(optimize_scale PRIVATE meshpress_samples meshpress::core meshpress_warnings)
+# glb_error: decodes plain, meshopt- and Draco-compressed .glb (publish, gltfpack, draco_transcoder)
+# and measures each against its original with src/diff; needs meshoptimizer, Draco and
+# nlohmann-json (tools/bench/publish_size.sh).
+find_package(draco QUIET)
+find_package(nlohmann_json QUIET)
+if(MESHOPTIMIZER_LIBRARY AND draco_FOUND AND nlohmann_json_FOUND)
+  add_executable(glb_error glb_error.cc)
+  target_link_libraries(glb_error PRIVATE meshpress::formats meshpress::core draco::draco
+    nlohmann_json::nlohmann_json ${MESHOPTIMIZER_LIBRARY} meshpress_warnings)
+endif()
