@@ -270,6 +270,11 @@ async function main() {
     }
   };
 
+  const summary = () => {
+    console.log(`browser_test: ${passed} passed, ${failed} failed`);
+    return failed === 0 && passed > 0 ? 0 : 1;
+  };
+
   // 1. Publish: every mesh with Draco, one also with --no-draco.
   const cases = [];
   const jobs = meshes.map((mesh) => ({ mesh, draco: true }));
@@ -305,7 +310,10 @@ async function main() {
   let server;
   let browser;
   try {
-    if (cases.length === 0) throw new Error('nothing was published: no browser check possible');
+    if (cases.length === 0) {
+      record('browser', ['nothing was published: no browser check possible']);
+      return summary();
+    }
     server = await startServer({ '/viewer/': VIEWER_DIR, '/out/': out });
     const base = `http://127.0.0.1:${server.address().port}`;
     await waitUntilAnswers(`${base}/viewer/index.html`);
@@ -347,8 +355,7 @@ async function main() {
     }
   }
 
-  console.log(`browser_test: ${passed} passed, ${failed} failed`);
-  return failed === 0 && passed > 0 ? 0 : 1;
+  return summary();
 }
 
 process.exitCode = await main();

@@ -102,7 +102,9 @@ export async function publish(binary, input, glb, extraArgs = []) {
   const result = await run(binary, args);
   const command = `${binary} ${args.join(' ')}`;
   if (result.code !== 0) {
-    throw new Error(`${command}: exit ${result.code ?? result.signal}\n${result.stderr.trim()}`);
+    const stderr = result.stderr.trim();
+    throw new Error(`${command}: exit ${result.code ?? result.signal}` +
+      `${stderr ? `\n${stderr}` : ' (nothing on stderr)'}`);
   }
   if (!fs.existsSync(glb)) throw new Error(`${command}: exit 0 but wrote no ${glb}`);
   let report;
