@@ -60,4 +60,9 @@ if(TARGET lib3ds_oracle)
 endif()
 meshpress_test(optimizer_tests optimizer_test.cc optimizer_corpus_test.cc)
 target_link_libraries(optimizer_tests PRIVATE meshpress_samples)
+# Web delivery: .drc/.glb, publish; draco_decoder, assimp and draco_transcoder as clients.
+meshpress_test(web_tests web_test.cc)
+target_link_libraries(web_tests PRIVATE meshpress_samples)
+add_dependencies(web_tests meshpress)
+
 add_subdirectory(browser)

@@ -120,14 +120,15 @@ Result<std::vector<SubmeshMesh>> ToDracoMeshes(const model::Asset& asset, VOrigi
 
   std::vector<SubmeshMesh> out;
   std::size_t renormalized = 0;
+  std::string not_triangles;  // "submesh 2 (point_list), ..."
   for (std::size_t si = 0; si < asset.submeshes.size(); ++si) {
     const model::SubMesh& sm = asset.submeshes[si];
     const std::string label = "submesh " + std::to_string(si);
     const model::VertexData* g = asset.GeometryOf(sm);
     const std::uint16_t op = sm.operation_or_default();
     if (!IsTriangles(op)) {
-      diag.Warn("operation", label + " is a " + model::OperationName(op) + ", which " + f +
-                                 " output does not carry (only triangles)");
+      not_triangles +=
+          (not_triangles.empty() ? "" : ", ") + label + " (" + model::OperationName(op) + ")";
       continue;
     }
     const model::VertexElement* pos = g ? g->FindElement(model::kPosition) : nullptr;
@@ -245,12 +246,15 @@ Result<std::vector<SubmeshMesh>> ToDracoMeshes(const model::Asset& asset, VOrigi
         pa->SetAttributeValue(draco::AttributeValueIndex(i), x);
       }
     }
+    std::vector<std::vector<float>> exact_v;
     for (const model::VertexElement* e : uvs) {
+      if (v_origin == VOrigin::kFlipped) exact_v.emplace_back().reserve(n);
       const int id =
           AddAttribute(*mesh, GeometryAttribute::TEX_COORD, 2, draco::DT_FLOAT32, false, n);
       draco::PointAttribute* pa = mesh->attribute(id);
       for (std::uint32_t i = 0; i < n; ++i) {
         auto t = decode(*e, used[i]);
+        if (v_origin == VOrigin::kFlipped) exact_v.back().push_back(static_cast<float>(t[1]));
         const float x[2] = {static_cast<float>(t[0]),
                             static_cast<float>(v_origin == VOrigin::kFlipped ? 1.0 - t[1] : t[1])};
         pa->SetAttributeValue(draco::AttributeValueIndex(i), x);
@@ -303,9 +307,12 @@ Result<std::vector<SubmeshMesh>> ToDracoMeshes(const model::Asset& asset, VOrigi
     auto it = names.find(static_cast<std::uint16_t>(si));
     s.name = it != names.end() ? it->second : "submesh" + std::to_string(si);
     s.material = sm.material;
+    s.exact_v = std::move(exact_v);
     mesh->SetName(s.name);
     s.mesh = std::move(mesh);
   }
+  if (!not_triangles.empty())
+    diag.Warn("operation", not_triangles + ": " + f + " output carries triangles only");
   if (renormalized)
     diag.Warn("normals", std::to_string(renormalized) +
                              " normal(s) were not unit length and are written normalized (" + f +

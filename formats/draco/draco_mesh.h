@@ -42,6 +42,8 @@ struct SubmeshMesh {
   std::size_t submesh = 0;  // index in Asset::submeshes
   std::string name;         // submesh name, or "submesh<i>"
   std::string material;
+  // With VOrigin::kFlipped: the unflipped v of each texture coordinate set, per point.
+  std::vector<std::vector<float>> exact_v;
 };
 
 // Whether V is flipped between our (Ogre's = glTF's) texture origin and the mesh: Draco's

@@ -132,7 +132,11 @@ std::vector<std::uint8_t> JoinGlb(std::string json, std::span<const std::uint8_t
 // Names us as the generator (Draco's encoder says "draco_decoder") and, for Draco-compressed
 // primitives, sets each POSITION accessor's min/max to what decoding gives (the encoder
 // counted the anchor points in).
-Status FinishJson(std::vector<std::uint8_t>& glb, bool compressed) {
+//
+// Uncompressed, the TEXCOORD_n data is replaced by the exact values: the encoder writes
+// 1 - v of the mesh's values, and float(1 - float(1 - v)) is not always v.
+using ExactUvs = std::vector<std::vector<std::vector<float>>>;  // mesh, set, u v per point
+Status FinishJson(std::vector<std::uint8_t>& glb, bool compressed, const ExactUvs& exact_uvs) {
   std::optional<GlbChunks> chunks = SplitGlb(glb);
   if (!chunks) return Status(ErrorCode::kUnsupported, "the Draco glTF encoder wrote no GLB");
   nlohmann::ordered_json doc = nlohmann::ordered_json::parse(chunks->json, nullptr, false);
@@ -170,7 +174,42 @@ Status FinishJson(std::vector<std::uint8_t>& glb, bool compressed) {
         accessor["max"] = {hi[0], hi[1], hi[2]};
       }
   }
-  glb = JoinGlb(doc.dump(), chunks->bin);
+  std::vector<std::uint8_t> bin(chunks->bin.begin(), chunks->bin.end());
+  if (!compressed) {
+    // Buffer view targets (the encoder leaves them out; validators hint at it).
+    for (auto& mesh : doc["meshes"])
+      for (auto& prim : mesh["primitives"]) {
+        auto target = [&](std::size_t accessor, int value) {
+          auto& a = doc["accessors"][accessor];
+          if (a.contains("bufferView"))
+            doc["bufferViews"][a["bufferView"].get<std::size_t>()]["target"] = value;
+        };
+        if (prim.contains("indices")) target(prim["indices"].get<std::size_t>(), 34963);
+        for (auto& [name, accessor] : prim["attributes"].items())
+          target(accessor.get<std::size_t>(), 34962);
+      }
+    std::size_t mesh_index = 0;
+    for (auto& mesh : doc["meshes"]) {
+      if (mesh_index >= exact_uvs.size()) break;
+      const auto& sets = exact_uvs[mesh_index++];
+      auto& attributes = mesh["primitives"][0]["attributes"];
+      for (std::size_t set = 0; set < sets.size(); ++set) {
+        const std::string key = "TEXCOORD_" + std::to_string(set);
+        if (!attributes.contains(key)) continue;
+        const auto& accessor = doc["accessors"][attributes[key].get<std::size_t>()];
+        const auto& view = doc["bufferViews"][accessor["bufferView"].get<std::size_t>()];
+        const std::size_t offset =
+            view.value("byteOffset", std::size_t{0}) + accessor.value("byteOffset", std::size_t{0});
+        const std::size_t stride = view.value("byteStride", std::size_t{8});
+        const std::size_t count = accessor["count"].get<std::size_t>();
+        if (count * 2 != sets[set].size() || offset + (count - 1) * stride + 8 > bin.size())
+          return Status(ErrorCode::kUnsupported, "unexpected TEXCOORD layout from the encoder");
+        for (std::size_t i = 0; i < count; ++i)
+          std::memcpy(bin.data() + offset + i * stride, sets[set].data() + 2 * i, 8);
+      }
+    }
+  }
+  glb = JoinGlb(doc.dump(), bin);
   return Status();
 }
 
@@ -215,7 +254,22 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
 
   draco::Scene scene;
   std::map<std::string, int> material_index;
+  ExactUvs exact_uvs;
   for (draco_io::SubmeshMesh& part : parts) {
+    if (!options.compress) {  // the exact values, un-flipped
+      auto& sets = exact_uvs.emplace_back();
+      for (int t = 0; t < part.mesh->NumNamedAttributes(draco::GeometryAttribute::TEX_COORD); ++t) {
+        const draco::PointAttribute* a =
+            part.mesh->GetNamedAttribute(draco::GeometryAttribute::TEX_COORD, t);
+        auto& values = sets.emplace_back();
+        for (std::uint32_t i = 0; i < part.mesh->num_points(); ++i) {
+          float uv[2];
+          a->GetMappedValue(draco::PointIndex(i), uv);
+          values.push_back(uv[0]);
+          values.push_back(part.exact_v.empty() ? uv[1] : part.exact_v[t][i]);
+        }
+      }
+    }
     auto [it, added] =
         material_index.try_emplace(part.material, static_cast<int>(material_index.size()));
     if (added) {
@@ -251,7 +305,7 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
   if (!st.ok())
     return Status(ErrorCode::kUnsupported, "Draco glTF encoder: " + st.error_msg_string());
   std::vector<std::uint8_t> glb(buffer.data(), buffer.data() + buffer.size());
-  RETURN_IF_ERROR(FinishJson(glb, options.compress));
+  RETURN_IF_ERROR(FinishJson(glb, options.compress, exact_uvs));
   return glb;
 }
 

@@ -1,0 +1,591 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Web delivery (.drc, .glb, publish): what other decoders see in our files, cracks, exact
+// plain glTF, the warnings for what the formats cannot carry, bad input.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "base/file_io.h"
+#include "diff/diff.h"
+#include "formats/draco/drc.h"
+#include "formats/gltf/gltf.h"
+#include "formats/ogre_binary/ogre_binary.h"
+#include "formats/publish.h"
+#include "formats/registry.h"
+#include "merge/merge.h"
+#include "model/vertex_format.h"
+#include "sample_meshes.h"
+#include "test_util.h"
+
+namespace meshpress {
+namespace {
+
+using testing::CorpusFile;
+using testing::CorpusFiles;
+
+using testing::TempDir;
+
+model::Asset Load(const std::filesystem::path& path) {
+  Diagnostics diag;
+  std::vector<std::uint8_t> bytes = testing::ReadBytes(path);
+  Result<model::Asset> a = formats::ReadAsset(path.string(), bytes, diag);
+  EXPECT_TRUE(a.ok()) << path << ": " << a.status().ToString();
+  return a.ok() ? *a : model::Asset{};
+}
+
+bool HasTriangles(const model::Asset& a) { return model::ComputeStats(a).triangles > 0; }
+
+// The corpus meshes with triangles (models_lego is points only).
+std::vector<std::filesystem::path> TriangleCorpus() {
+  std::vector<std::filesystem::path> out;
+  for (const auto& p : CorpusFiles("ogre"))
+    if (HasTriangles(Load(p))) out.push_back(p);
+  return out;
+}
+
+struct Published {
+  std::vector<std::uint8_t> bytes;
+  publish::PublishReport report;
+  Diagnostics diag;
+};
+
+Published PublishAs(const model::Asset& a, const std::string& ext,
+                    publish::PublishOptions options = {}) {
+  Published p;
+  Result<std::vector<std::uint8_t>> r = publish::Publish(a, ext, options, p.diag, p.report);
+  EXPECT_TRUE(r.ok()) << r.status().ToString();
+  if (r.ok()) p.bytes = std::move(*r);
+  return p;
+}
+
+model::Asset Optimized(model::Asset a) {
+  Diagnostics diag;
+  EXPECT_TRUE(merge::Optimize(a, {}, diag).ok());
+  return a;
+}
+
+// Positions and faces of the binary little-endian PLY file draco_decoder writes, as a
+// one-submesh Asset (floats exact, unlike its OBJ output's 6 decimals).
+model::Asset ParsePly(const std::vector<std::uint8_t>& bytes, std::uint64_t* faces) {
+  struct Property {
+    std::string name, type, count_type;  // count_type set for lists
+  };
+  struct Element {
+    std::string name;
+    std::size_t count = 0;
+    std::vector<Property> properties;
+  };
+  std::vector<Element> elements;
+  std::size_t at = 0;
+  for (;;) {
+    const std::size_t eol = static_cast<std::size_t>(
+        std::find(bytes.begin() + static_cast<std::ptrdiff_t>(at), bytes.end(), '\n') -
+        bytes.begin());
+    std::istringstream line(std::string(bytes.begin() + static_cast<std::ptrdiff_t>(at),
+                                        bytes.begin() + static_cast<std::ptrdiff_t>(eol)));
+    at = eol + 1;
+    std::string word;
+    line >> word;
+    if (word == "end_header") break;
+    if (word == "element") {
+      Element& e = elements.emplace_back();
+      line >> e.name >> e.count;
+    } else if (word == "property") {
+      Property pr;
+      line >> pr.type;
+      if (pr.type == "list") line >> pr.count_type >> pr.type;
+      line >> pr.name;
+      elements.back().properties.push_back(pr);
+    }
+  }
+  auto size_of = [](const std::string& t) -> std::size_t {
+    return t == "uchar" || t == "char"     ? 1
+           : t == "short" || t == "ushort" ? 2
+           : t == "double"                 ? 8
+                                           : 4;
+  };
+  auto read = [&](const std::string& t) -> double {
+    double v = 0;
+    if (t == "float") {
+      float f;
+      std::memcpy(&f, bytes.data() + at, 4);
+      v = f;
+    } else if (t == "int") {
+      std::int32_t i;
+      std::memcpy(&i, bytes.data() + at, 4);
+      v = i;
+    } else if (t == "uint") {
+      std::uint32_t i;
+      std::memcpy(&i, bytes.data() + at, 4);
+      v = i;
+    } else if (t == "uchar") {
+      v = bytes[at];
+    } else {
+      ADD_FAILURE() << "PLY type " << t;
+    }
+    at += size_of(t);
+    return v;
+  };
+  std::vector<float> positions;
+  std::vector<std::uint32_t> indices;
+  *faces = 0;
+  for (const Element& e : elements)
+    for (std::size_t i = 0; i < e.count; ++i)
+      for (const Property& pr : e.properties) {
+        if (!pr.count_type.empty()) {
+          const std::size_t n = static_cast<std::size_t>(read(pr.count_type));
+          std::vector<double> values;
+          for (std::size_t k = 0; k < n; ++k) values.push_back(read(pr.type));
+          if (e.name == "face" && pr.name == "vertex_indices" && n == 3) {
+            for (double v : values) indices.push_back(static_cast<std::uint32_t>(v));
+            ++*faces;
+          }
+        } else {
+          const double v = read(pr.type);
+          if (e.name == "vertex" && (pr.name == "x" || pr.name == "y" || pr.name == "z"))
+            positions.push_back(static_cast<float>(v));
+        }
+      }
+  model::Asset a;
+  model::SubMesh& sm = a.submeshes.emplace_back();
+  model::VertexData& g = sm.geometry.emplace();
+  g.vertex_count = static_cast<std::uint32_t>(positions.size() / 3);
+  g.elements.push_back({0, model::kFloat3, model::kPosition, 0, 0});
+  model::VertexBuffer& b = g.buffers.emplace_back();
+  b.vertex_size = 12;
+  b.data.resize(positions.size() * 4);
+  std::memcpy(b.data.data(), positions.data(), b.data.size());
+  sm.index.is_32bit = true;
+  sm.index.indices = std::move(indices);
+  return a;
+}
+
+// --- acceptance 1: draco_decoder decodes every .drc we write ---------------------------------
+
+TEST(DracoDecoder, DecodesEveryCorpusDrcWithOurCountsWithinTheReportedError) {
+  if (!testing::HaveProgram("draco_decoder")) GTEST_SKIP() << "draco_decoder not installed";
+  TempDir dir;
+  int checked = 0;
+  for (const auto& path : TriangleCorpus()) {
+    SCOPED_TRACE(path.filename().string());
+    const model::Asset input = Load(path);
+    Published p = PublishAs(input, ".drc");
+    ASSERT_FALSE(p.bytes.empty());
+    testing::WriteBytes(dir / "m.drc", p.bytes);
+    testing::CommandResult r = testing::Run(
+        {"draco_decoder", "-i", (dir / "m.drc").string(), "-o", (dir / "m.ply").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    std::uint64_t faces = 0;
+    const model::Asset decoded = ParsePly(testing::ReadBytes(dir / "m.ply"), &faces);
+    EXPECT_EQ(faces, p.report.triangles);
+    EXPECT_EQ(faces, model::ComputeStats(Optimized(input)).triangles);
+    // Positions: every decoded vertex within the requested error of an encoded one and back,
+    // and the reported error is what we measure here from draco_decoder's output.
+    const double deviation = diff::VertexDeviation(Optimized(input), decoded);
+    EXPECT_LE(deviation, p.report.max_error_requested);
+    EXPECT_EQ(deviation, p.report.vertex_deviation);
+    EXPECT_GT(p.report.max_error_achieved, 0);  // quantization moved something
+    ++checked;
+  }
+  EXPECT_GE(checked, 49);
+}
+
+// --- acceptance 4: no cracks -----------------------------------------------------------------
+
+// For every position that two submeshes of `input` share, the decoded submeshes' nearest
+// vertices must be bit-identical.
+void ExpectSharedVerticesCoincide(const model::Asset& input, const model::Asset& decoded,
+                                  double max_error, int* shared_checked) {
+  const diff::Surface in = diff::BuildSurface(input), out = diff::BuildSurface(decoded);
+  std::map<diff::Vec3, std::set<std::uint32_t>> submeshes_at;
+  for (const auto& t : in.triangles)
+    for (const auto& p : t.p) submeshes_at[p].insert(t.submesh);
+  // Decoded corners per submesh, for a nearest search (small meshes: linear is fine).
+  std::map<std::uint32_t, std::vector<diff::Vec3>> corners;
+  for (const auto& t : out.triangles)
+    for (const auto& p : t.p) corners[t.submesh].push_back(p);
+  for (auto& [k, v] : corners) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  }
+  auto nearest = [&](std::uint32_t submesh, const diff::Vec3& q) {
+    diff::Vec3 best{};
+    double bd = INFINITY;
+    for (const auto& p : corners[submesh]) {
+      const double d = std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+      if (d < bd) {
+        bd = d;
+        best = p;
+      }
+    }
+    EXPECT_LE(bd, max_error);
+    return best;
+  };
+  for (const auto& [p, subs] : submeshes_at) {
+    if (subs.size() < 2) continue;
+    const diff::Vec3 first = nearest(*subs.begin(), p);
+    for (std::uint32_t s : subs) {
+      const diff::Vec3 other = nearest(s, p);
+      ASSERT_EQ(first, other) << "crack at " << p[0] << " " << p[1] << " " << p[2]
+                              << " between submeshes " << *subs.begin() << " and " << s;
+    }
+    ++*shared_checked;
+  }
+}
+
+// Two materials on one awkwardly placed, finely cut surface: every edge between them is shared.
+model::Asset TwoMaterialStrip() {
+  model::Asset a;
+  samples::MeshBuilder left, right;
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j) {
+      auto corner = [&](int x, int y) {
+        const float fx = 0.0137f * static_cast<float>(x) + 101.3f;
+        const float fy = 0.0291f * static_cast<float>(y) - 7.77f;
+        const float fz = 0.3f * std::sin(0.2f * static_cast<float>(x + y));
+        return samples::MeshBuilder::Corner{{fx, fy, fz}, {0, 0, 1}, {fx, fy}};
+      };
+      samples::MeshBuilder& b = (i + j) % 3 == 0 ? left : right;
+      b.Quad(corner(i, j), corner(i + 1, j), corner(i + 1, j + 1), corner(i, j + 1));
+    }
+  left.Finish(a, "left");
+  right.Finish(a, "right");
+  samples::FinishAsset(a);
+  return a;
+}
+
+TEST(NoCracks, VerticesSharedBetweenSubmeshesCoincideAfterDecoding) {
+  std::vector<model::Asset> inputs = {
+      TwoMaterialStrip(), Load(CorpusFile("ogre", "models_sibenik.mesh")),
+      Load(CorpusFile("ogre", "PCZAppMedia_room_nxpxnypynzpz.mesh"))};
+  for (const std::string ext : {".glb", ".drc"}) {
+    int shared = 0;
+    for (const model::Asset& input : inputs) {
+      SCOPED_TRACE(ext);
+      // No optimize: the vertex sets stay those of the input, so sharing is checked 1:1.
+      Published p = PublishAs(input, ext, {.optimize = false});
+      Diagnostics diag;
+      Result<model::Asset> decoded =
+          ext == ".glb" ? formats::gltf::Read(p.bytes, diag) : formats::drc::Read(p.bytes, diag);
+      ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
+      ExpectSharedVerticesCoincide(input, *decoded, p.report.max_error_requested, &shared);
+    }
+    EXPECT_GT(shared, 1000) << ext;  // the test saw real shared vertices
+  }
+}
+
+// --- plain .glb: exact, and the texture origin right, read by an independent parser ---------
+
+struct GlbJson {
+  nlohmann::json json;
+  std::vector<std::uint8_t> bin;
+};
+
+GlbJson SplitGlb(const std::vector<std::uint8_t>& glb) {
+  auto u32 = [&](std::size_t at) {
+    std::uint32_t v;
+    std::memcpy(&v, glb.data() + at, 4);
+    return v;
+  };
+  GlbJson g;
+  const std::uint32_t json_len = u32(12);
+  g.json = nlohmann::json::parse(glb.begin() + 20, glb.begin() + 20 + json_len);
+  const std::size_t at = 20 + json_len;
+  if (at + 8 <= glb.size()) g.bin.assign(glb.begin() + at + 8, glb.begin() + at + 8 + u32(at));
+  return g;
+}
+
+std::vector<std::array<float, 2>> AccessorVec2(const GlbJson& g, int accessor) {
+  const auto& acc = g.json["accessors"][accessor];
+  const auto& view = g.json["bufferViews"][acc["bufferView"].get<int>()];
+  EXPECT_EQ(acc["componentType"].get<int>(), 5126);
+  const std::size_t offset =
+      view.value("byteOffset", std::size_t{0}) + acc.value("byteOffset", std::size_t{0});
+  const std::size_t stride = view.value("byteStride", std::size_t{8});
+  std::vector<std::array<float, 2>> out(acc["count"].get<std::size_t>());
+  for (std::size_t i = 0; i < out.size(); ++i)
+    std::memcpy(out[i].data(), g.bin.data() + offset + i * stride, 8);
+  return out;
+}
+
+TEST(PlainGlb, PositionsExactAndTextureCoordinatesAsOgreHasThem) {
+  for (const char* name : {"models_tudorhouse.mesh", "models_ogrehead.mesh", "models_cube.mesh"}) {
+    SCOPED_TRACE(name);
+    const model::Asset input = Load(CorpusFile("ogre", name));
+    Published p = PublishAs(input, ".glb", {.optimize = false, .draco = false});
+    EXPECT_EQ(p.report.vertex_deviation, 0);
+    EXPECT_EQ(p.report.hausdorff, 0);
+    // Independent of Draco: the TEXCOORD_0 values in the file are the input's UVs (no flip).
+    GlbJson g = SplitGlb(p.bytes);
+    std::set<std::array<float, 2>> in_uv, file_uv;
+    for (const model::SubMesh& sm : input.submeshes) {
+      const model::VertexData* geo = input.GeometryOf(sm);
+      const model::VertexElement* uv = geo->FindElement(model::kTexCoord, 0);
+      ASSERT_NE(uv, nullptr);
+      for (std::uint32_t i : sm.index.indices) {
+        auto v = model::DecodeElement(uv->type, geo->ElementBytes(*uv, i));
+        in_uv.insert({static_cast<float>(v[0]), static_cast<float>(v[1])});
+      }
+    }
+    for (const auto& mesh : g.json["meshes"])
+      for (const auto& prim : mesh["primitives"])
+        for (const auto& uv : AccessorVec2(g, prim["attributes"]["TEXCOORD_0"].get<int>()))
+          file_uv.insert(uv);
+    EXPECT_EQ(in_uv, file_uv);
+    EXPECT_FALSE(g.json.contains("extensionsUsed"));
+  }
+}
+
+TEST(DracoGlb, AttributesWithinQuantizationAndNamesKept) {
+  const model::Asset input = Load(CorpusFile("ogre", "models_sibenik.mesh"));
+  Published p = PublishAs(input, ".glb", {.optimize = false});  // vertex for vertex
+  GlbJson g = SplitGlb(p.bytes);
+  EXPECT_EQ(g.json["extensionsRequired"][0], "KHR_draco_mesh_compression");
+  Diagnostics diag;
+  Result<model::Asset> decoded = formats::gltf::Read(p.bytes, diag);
+  ASSERT_TRUE(decoded.ok());
+  diff::DiffOptions d;
+  d.tolerance = p.report.max_error_requested;
+  d.relative = false;
+  EXPECT_LE(diff::Diff(input, *decoded, d).hausdorff, p.report.max_error_requested);
+  // UVs per vertex (the diff's matched-point UVs jump across seams once positions moved):
+  // every input vertex has a decoded vertex of its submesh within the position error whose
+  // UV is within 12-bit quantization of the submesh's UV range.
+  const diff::Surface in = diff::BuildSurface(input), out = diff::BuildSurface(*decoded);
+  std::size_t checked = 0;
+  for (std::size_t s = 0; s < input.submeshes.size(); ++s) {
+    if (!in.submeshes[s].has_uv) continue;
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    for (const auto& uv : in.submeshes[s].uv)
+      for (int k = 0; k < 2; ++k) {
+        lo[k] = std::min(lo[k], uv[k]);
+        hi[k] = std::max(hi[k], uv[k]);
+      }
+    const double step = std::max(hi[0] - lo[0], hi[1] - lo[1]) / 4095;
+    // Decoded vertices of this submesh by position cell (cell = the position error).
+    const double cell = p.report.max_error_requested;
+    auto key = [&](const diff::Vec3& q) {
+      return std::array<long long, 3>{static_cast<long long>(std::floor(q[0] / cell)),
+                                      static_cast<long long>(std::floor(q[1] / cell)),
+                                      static_cast<long long>(std::floor(q[2] / cell))};
+    };
+    std::map<std::array<long long, 3>, std::vector<std::pair<diff::Vec3, std::array<double, 2>>>>
+        cells;
+    for (const auto& t : out.triangles)
+      if (t.submesh == s)
+        for (int c = 0; c < 3; ++c)
+          cells[key(t.p[c])].push_back({t.p[c], out.submeshes[s].uv[t.vertex[c]]});
+    for (const auto& t : in.triangles) {
+      if (t.submesh != s) continue;
+      for (int c = 0; c < 3; ++c) {
+        const auto uv = in.submeshes[s].uv[t.vertex[c]];
+        const auto k = key(t.p[c]);
+        double best = INFINITY;
+        for (long long dx = -1; dx <= 1; ++dx)
+          for (long long dy = -1; dy <= 1; ++dy)
+            for (long long dz = -1; dz <= 1; ++dz) {
+              auto it = cells.find({k[0] + dx, k[1] + dy, k[2] + dz});
+              if (it == cells.end()) continue;
+              for (const auto& [q, quv] : it->second)
+                if (std::hypot(q[0] - t.p[c][0], q[1] - t.p[c][1], q[2] - t.p[c][2]) <= cell)
+                  best = std::min(best,
+                                  std::max(std::fabs(quv[0] - uv[0]), std::fabs(quv[1] - uv[1])));
+            }
+        ASSERT_LE(best, step) << "submesh " << s;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 100000u);
+  std::map<std::uint16_t, std::string> names;
+  for (const model::SubMeshName& n : *input.submesh_names) names[n.index] = n.name;
+  ASSERT_EQ(decoded->submeshes.size(), input.submeshes.size());
+  for (std::size_t i = 0; i < input.submeshes.size(); ++i) {
+    EXPECT_EQ(decoded->submeshes[i].material, input.submeshes[i].material);
+    EXPECT_EQ(p.report.meshes[i].material, input.submeshes[i].material);
+    EXPECT_EQ(p.report.meshes[i].name, names.at(static_cast<std::uint16_t>(i)));
+  }
+  // The POSITION accessors' bounds are the decoded ones, not the grid box.
+  for (std::size_t i = 0; i < g.json["meshes"].size(); ++i) {
+    const auto& acc =
+        g.json["accessors"]
+              [g.json["meshes"][i]["primitives"][0]["attributes"]["POSITION"].get<int>()];
+    const diff::Surface s = diff::BuildSurface(*decoded);
+    double lo = INFINITY;
+    for (const auto& t : s.triangles)
+      if (t.submesh == i)
+        for (const auto& q : t.p) lo = std::min(lo, q[0]);
+    EXPECT_EQ(acc["min"][0].get<double>(), lo);
+  }
+}
+
+TEST(Drc, SubmeshesMaterialsAndNamesSurvive) {
+  const model::Asset input = Optimized(Load(CorpusFile("ogre", "models_sibenik.mesh")));
+  Published p = PublishAs(input, ".drc", {.optimize = false});
+  Diagnostics diag;
+  Result<model::Asset> decoded = formats::drc::Read(p.bytes, diag);
+  ASSERT_TRUE(decoded.ok());
+  ASSERT_EQ(decoded->submeshes.size(), input.submeshes.size());
+  for (std::size_t i = 0; i < input.submeshes.size(); ++i) {
+    EXPECT_EQ(decoded->submeshes[i].material, input.submeshes[i].material);
+    EXPECT_EQ(model::TriangleCount(decoded->submeshes[i], *decoded),
+              model::TriangleCount(input.submeshes[i], input));
+  }
+  ASSERT_TRUE(decoded->submesh_names.has_value());
+  EXPECT_EQ(decoded->submesh_names->size(), input.submeshes.size());
+}
+
+// --- acceptance 5: one warning per part the writer cannot carry, --strict refuses -----------
+
+std::size_t WarningsNaming(const Diagnostics& diag, const std::string& part) {
+  return static_cast<std::size_t>(std::count_if(diag.warnings().begin(), diag.warnings().end(),
+                                                [&](const Warning& w) { return w.part == part; }));
+}
+
+model::Asset WithMorphAnimation(model::Asset a) {
+  model::Animation& anim = a.animations.emplace().emplace_back();
+  anim.name = "wobble";
+  anim.length = 1.0f;
+  model::AnimationTrack& t = anim.tracks.emplace_back();
+  t.type = 1;
+  t.target = 1;
+  const std::uint32_t n = a.submeshes[0].geometry->vertex_count;
+  for (float time : {0.0f, 1.0f}) {
+    model::Keyframe& k = t.keyframes.emplace_back();
+    k.time = time;
+    k.morph.assign(static_cast<std::size_t>(n) * 3, Float32(time));
+  }
+  return a;
+}
+
+model::Asset WithPointList(model::Asset a) {
+  model::SubMesh points = a.submeshes[0];
+  points.operation = model::kPointList;
+  points.material = "points";
+  a.submeshes.push_back(points);
+  model::SubMesh lines = a.submeshes[0];
+  lines.operation = model::kLineList;
+  a.submeshes.push_back(lines);
+  return a;
+}
+
+TEST(Warnings, OnePerPartTheWebFormatsCannotCarry) {
+  struct Case {
+    std::string part;
+    model::Asset asset;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"skinning", Load(CorpusFile("ogre", "models_robot.mesh"))});
+  cases.push_back({"poses", Load(CorpusFile("ogre", "models_facial.mesh"))});
+  cases.push_back({"animations", Load(CorpusFile("ogre", "models_facial.mesh"))});
+  cases.push_back({"lod", Load(CorpusFile("ogre", "models_ogrehead.mesh"))});
+  cases.push_back({"edge_lists", Load(CorpusFile("ogre", "models_cube.mesh"))});
+  cases.push_back({"animations", WithMorphAnimation(samples::Pyramid(2))});
+  cases.push_back({"operation", WithPointList(samples::Pyramid(2))});
+  for (const std::string ext : {".glb", ".drc"})
+    for (const Case& c : cases) {
+      SCOPED_TRACE(ext + " " + c.part);
+      Published p = PublishAs(c.asset, ext, {.optimize = false});
+      EXPECT_EQ(WarningsNaming(p.diag, c.part), 1u);
+      EXPECT_TRUE(p.diag.HasLoss());
+    }
+  // A mesh the formats carry whole warns nothing.
+  Published clean = PublishAs(samples::BogiePart(), ".glb");
+  EXPECT_TRUE(clean.diag.warnings().empty()) << clean.diag.warnings()[0].message;
+}
+
+TEST(Warnings, StrictRefusesAndWritesNothing) {
+  TempDir dir;
+  const std::string in = CorpusFile("ogre", "models_robot.mesh").string();
+  for (const char* out : {"robot.glb", "robot.drc"}) {
+    testing::CommandResult r =
+        testing::Run({testing::MeshpressBinary(), "publish", in, (dir / out).string(), "--strict"});
+    EXPECT_EQ(r.exit_code, 5) << r.err;
+    EXPECT_NE(r.err.find("[skinning]"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / out));
+    r = testing::Run({testing::MeshpressBinary(), "publish", in, (dir / out).string(), "--report",
+                      (dir / "r.json").string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json report = nlohmann::json::parse(testing::ReadText(dir / "r.json"));
+    EXPECT_EQ(report["triangles"].get<std::uint64_t>(),
+              model::ComputeStats(Optimized(Load(in))).triangles);
+    EXPECT_LE(report["max_error_achieved"].get<double>(),
+              report["max_error_requested"].get<double>());
+  }
+}
+
+// --- other tools' .glb files read (diff takes .glb) ------------------------------------------
+
+TEST(GlbReader, ReadsWhatAssimpAndDracoTranscoderWrite) {
+  if (!testing::HaveProgram("assimp")) GTEST_SKIP() << "assimp not installed";
+  TempDir dir;
+  const auto in = CorpusFile("ogre", "models_tudorhouse.mesh");
+  // assimp reads Ogre meshes up to v1.8.
+  testing::CommandResult r = testing::Run({testing::MeshpressBinary(), "convert", in.string(),
+                                           (dir / "v18.mesh").string(), "--format-version", "1.8"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = testing::Run({"assimp", "export", (dir / "v18.mesh").string(), (dir / "a.glb").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const model::Asset input = Load(in);
+  model::Asset assimp = Load(dir / "a.glb");
+  EXPECT_EQ(model::ComputeStats(assimp).triangles, model::ComputeStats(input).triangles);
+  diff::DiffOptions d;
+  EXPECT_LE(diff::Diff(input, assimp, d).hausdorff, 1e-6 * diff::BuildSurface(input).diagonal());
+  if (testing::HaveProgram("draco_transcoder")) {
+    r = testing::Run(
+        {"draco_transcoder", "-i", (dir / "a.glb").string(), "-o", (dir / "t.glb").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    model::Asset transcoded = Load(dir / "t.glb");
+    EXPECT_EQ(model::ComputeStats(transcoded).triangles, model::ComputeStats(input).triangles);
+  }
+  // `diff` takes .glb: same geometry and UVs (assimp names the material itself: exit 1).
+  r = testing::Run(
+      {testing::MeshpressBinary(), "diff", "--json", in.string(), (dir / "a.glb").string()});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  const nlohmann::json report = nlohmann::json::parse(r.out);
+  EXPECT_EQ(report.at("hausdorff").get<double>(), 0) << r.out;
+  EXPECT_EQ(report.at("uv_deviation").get<double>(), 0) << r.out;
+}
+
+// --- bad input -------------------------------------------------------------------------------
+
+TEST(BadInput, TruncatedAndCorruptedWebFilesAreErrorsNotCrashes) {
+  const model::Asset input = Load(CorpusFile("ogre", "models_ninja.mesh"));
+  for (const std::string ext : {".glb", ".drc"}) {
+    Published p = PublishAs(input, ext);
+    const std::vector<std::uint8_t>& bytes = p.bytes;
+    int errors = 0;
+    for (std::size_t len = 0; len < bytes.size();
+         len += std::max<std::size_t>(1, bytes.size() / 97)) {
+      std::vector<std::uint8_t> cut(bytes.begin(),
+                                    bytes.begin() + static_cast<std::ptrdiff_t>(len));
+      Diagnostics diag;
+      Result<model::Asset> a =
+          ext == ".glb" ? formats::gltf::Read(cut, diag) : formats::drc::Read(cut, diag);
+      if (!a.ok()) {
+        ++errors;
+        EXPECT_EQ(a.status().code(), ErrorCode::kInvalidInput);
+      }
+    }
+    EXPECT_GT(errors, 90) << ext;  // nearly every prefix is an error (none crashed)
+    std::vector<std::uint8_t> flipped = bytes;
+    for (std::size_t i = 16; i < flipped.size(); i += 7) flipped[i] ^= 0x5A;
+    Diagnostics diag;
+    (void)(ext == ".glb" ? formats::gltf::Read(flipped, diag) : formats::drc::Read(flipped, diag));
+  }
+  TempDir dir;
+  testing::WriteBytes(dir / "bad.glb", {'g', 'l', 'T', 'F', 2, 0, 0, 0, 9, 9});
+  testing::CommandResult r = testing::Run({testing::MeshpressBinary(), "publish",
+                                           (dir / "bad.glb").string(), (dir / "out.drc").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.drc"));
+}
+
+}  // namespace
+}  // namespace meshpress
