@@ -26,10 +26,18 @@ if (($# == 0)); then
   set -- ../shared/corpus/ogre/*.mesh
   shopt -u nocaseglob
 fi
-have_publish=1
-"$mp" --help 2>/dev/null | grep -qE "^ +publish " || have_publish=0
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# Copies of the two binaries of the build, so that a rebuild during the run changes nothing.
+cp "$mp" "$work/meshpress"
+cp "$ge" "$work/glb_error"
+mp=$work/meshpress ge=$work/glb_error
+have_publish=1
+"$mp" --help 2>/dev/null | grep -qE "^ +publish " || have_publish=0
+rev=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+git diff --quiet HEAD -- src formats tools/meshpress 2>/dev/null || rev="$rev + uncommitted changes"
+printf 'Build of %s; %s; draco_transcoder of Debian draco %s; %s meshes.\n\n' "$rev" \
+  "$(gltfpack -v 2>&1 | head -1)" "$(dpkg-query -W -f='${Version}' draco 2>/dev/null)" "$#"
 rows="$work/rows.tsv"  # mesh tool bytes gzip err attrs normal uv
 : >"$rows"
 summary="$work/summary.tsv"
