@@ -6,6 +6,7 @@ add_library(meshpress_formats
   ogre_binary/reader.cc
   ogre_binary/writer.cc
   ogre_binary/versions.cc
+  ogre_xml/bulk.cc
   ogre_xml/reader.cc
   ogre_xml/text.cc
   ogre_xml/writer.cc

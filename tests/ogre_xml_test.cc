@@ -313,17 +313,67 @@ TEST(XmlErrors, WrongInputGivesTheLine) {
       {"not a mesh", "<?xml version=\"1.0\"?>\n<skeleton/>\n", 2},
       {"empty document", "", 0},
   };
-  for (const BadCase& c : cases) {
+  // Whole-document parsing, and the batched parsing of big documents forced onto this small
+  // one (one child per batch, and a few per batch): the same error at the same line.
+  const ox::XmlReadOptions modes[] = {{}, {0, 1, true}, {0, 64, true}};
+  for (const ox::XmlReadOptions& mode : modes)
+    for (const BadCase& c : cases) {
+      SCOPED_TRACE("batch bytes " + std::to_string(mode.bulk_batch_bytes));
+      Diagnostics diag;
+      Result<model::Asset> a = ox::Read(Bytes(c.xml), diag, mode);
+      ASSERT_FALSE(a.ok()) << c.what;
+      EXPECT_EQ(a.status().code(), ErrorCode::kInvalidInput) << c.what;
+      EXPECT_NE(a.status().location().find("line "), std::string::npos) << c.what;
+      if (c.line > 0) {
+        EXPECT_EQ(a.status().location(), "line " + std::to_string(c.line))
+            << c.what << ": " << a.status().ToString();
+      }
+    }
+}
+
+// Markup inside bulk elements that a naive splitter would misread: comments and CDATA that
+// hold end tags, quoted attribute values with '>' and '<'-free tricks, CRLF, errors in late
+// batches.
+TEST(XmlBulk, BatchedParsingReadsWhatWholeParsingReads) {
+  std::string tricky = Replace(kExporterXml, "<!-- a comment between faces -->",
+                               "<!-- </faces> <face v1=\"9\"/> --><![CDATA[ </faces> ]]>");
+  tricky = Replace(tricky, R"(<face v1="0" v2="2" v3="3"/>)",
+                   R"(<face v1="0" v2="2" v3="3" note="a>b"   />)");
+  tricky = Replace(tricky, "<vertex><position x=\"1\" y=\"1\" z=\"1\"/></vertex>",
+                   "<vertex><position x=\"1\" y=\"1\" z=\"1\"/><!-- </vertexbuffer> --></vertex>");
+  std::vector<std::string> docs = {kExporterXml, Crlf(kExporterXml), tricky, Crlf(tricky)};
+  for (const char* name : {"models_sibenik.mesh", "models_ninja.mesh", "models_facial.mesh",
+                           "models_ogrehead.mesh", "PCZAppMedia_room_nxpxnypynzpz.mesh"}) {
     Diagnostics diag;
-    Result<model::Asset> a = ox::Read(Bytes(c.xml), diag);
-    ASSERT_FALSE(a.ok()) << c.what;
-    EXPECT_EQ(a.status().code(), ErrorCode::kInvalidInput) << c.what;
-    EXPECT_NE(a.status().location().find("line "), std::string::npos) << c.what;
-    if (c.line > 0) {
-      EXPECT_EQ(a.status().location(), "line " + std::to_string(c.line))
-          << c.what << ": " << a.status().ToString();
+    model::Asset a = ReadBinary(testing::ReadBytes(testing::CorpusFile("ogre", name)));
+    std::vector<std::uint8_t> xml = ox::Write(a, diag).value();
+    docs.emplace_back(xml.begin(), xml.end());
+  }
+  for (const std::string& doc : docs) {
+    Diagnostics d0;
+    Result<model::Asset> whole = ox::Read(Bytes(doc), d0, {.bulk = false});
+    ASSERT_TRUE(whole.ok()) << whole.status().ToString();
+    for (std::size_t batch : {std::size_t{1}, std::size_t{100}, std::size_t{256 * 1024}}) {
+      Diagnostics d1;
+      Result<model::Asset> batched = ox::Read(Bytes(doc), d1, {0, batch, true});
+      ASSERT_TRUE(batched.ok()) << batch << ": " << batched.status().ToString();
+      EXPECT_EQ(testing::AssetDifference(*whole, *batched), "") << batch;
+      EXPECT_EQ(d0.warnings(), d1.warnings());
     }
   }
+  // A malformed vertex deep inside the sibenik's big vertex buffer: the same line both ways.
+  std::string& big = docs[4];
+  const std::size_t at = big.find("<position", big.size() / 2);
+  ASSERT_NE(at, std::string::npos);
+  std::string broken = big;
+  broken.replace(at, 9, "<position x=\"1\" x");  // duplicate attribute
+  Diagnostics d;
+  Result<model::Asset> w = ox::Read(Bytes(broken), d, {.bulk = false});
+  Result<model::Asset> b = ox::Read(Bytes(broken), d);
+  ASSERT_FALSE(w.ok());
+  ASSERT_FALSE(b.ok());
+  EXPECT_EQ(w.status().location(), b.status().location());
+  EXPECT_EQ(b.status().location(), "line " + std::to_string(LineOf(broken, "<position x=\"1\" x")));
 }
 
 TEST(XmlErrors, EveryPrefixOfADocumentIsRejected) {
@@ -334,6 +384,9 @@ TEST(XmlErrors, EveryPrefixOfADocumentIsRejected) {
   for (std::size_t len = 0; len + 1 < xml.size(); ++len) {
     Result<model::Asset> r = ox::Read(std::span(xml).first(len), diag);
     ASSERT_FALSE(r.ok()) << "prefix " << len << " accepted";
+    EXPECT_NE(r.status().location().find("line "), std::string::npos);
+    r = ox::Read(std::span(xml).first(len), diag, {0, 32, true});  // batched
+    ASSERT_FALSE(r.ok()) << "prefix " << len << " accepted in batches";
     EXPECT_NE(r.status().location().find("line "), std::string::npos);
   }
 }

@@ -4,6 +4,7 @@
 // The extras are documented in FORMAT.md beside this file.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string_view>
@@ -20,7 +21,17 @@ inline constexpr std::string_view kNamespace = "urn:meshpress:ogre-xml:1";
 // Parses a .mesh.xml document. Errors (kInvalidInput) carry "line N". XML written by Ogre or
 // an exporter becomes the Asset OgreXMLConverter would build (see FORMAT.md, "Reading Ogre's
 // dialect"); XML written by us becomes exactly the Asset it was written from.
-Result<model::Asset> Read(std::span<const std::uint8_t> bytes, Diagnostics& diag);
+//
+// Documents of at least `bulk_min_bytes` have their <vertexbuffer> and <faces> contents
+// parsed in batches of about `bulk_batch_bytes` (bulk.h): same result, same errors, bounded
+// memory. The defaults are what `convert` uses; tests lower them to exercise batching.
+struct XmlReadOptions {
+  std::size_t bulk_min_bytes = 1 << 20;
+  std::size_t bulk_batch_bytes = 256 * 1024;
+  bool bulk = true;
+};
+Result<model::Asset> Read(std::span<const std::uint8_t> bytes, Diagnostics& diag,
+                          const XmlReadOptions& options = {});
 
 // Writes `asset` as XML: Ogre's elements and attributes for everything Ogre's dialect can
 // say, namespaced extras for the rest. Floats use the shortest text that reads back to the

@@ -9,9 +9,12 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 
+#include "formats/ogre_xml/bulk.h"
 #include "formats/ogre_xml/dialect.h"
 #include "formats/ogre_xml/ogre_xml.h"
 #include "formats/ogre_xml/text.h"
@@ -75,16 +78,31 @@ bool OperationCode(std::string_view s, std::uint16_t& op) {
 
 class XmlReader {
  public:
-  XmlReader(std::span<const std::uint8_t> bytes, Diagnostics& diag)
-      : bytes_(bytes), diag_(diag), doc_(true, tinyxml2::PRESERVE_WHITESPACE) {}
+  XmlReader(std::span<const std::uint8_t> bytes, Diagnostics& diag, const XmlReadOptions& options)
+      : bytes_(bytes),
+        options_(options),
+        diag_(diag),
+        doc_(true, tinyxml2::PRESERVE_WHITESPACE),
+        batch_doc_(true, tinyxml2::PRESERVE_WHITESPACE) {}
   Result<model::Asset> Run();
 
  private:
   // --- errors and attributes ---
   Status Error(const XMLElement* e, const std::string& message) const {
     return InvalidInput("<" + std::string(e->Name()) + ">: " + message,
-                        "line " + std::to_string(e->GetLineNum()));
+                        "line " + std::to_string(Line(e)));
   }
+  // Elements of a batch (see bulk.h) count their lines from the batch's first line.
+  int Line(const XMLElement* e) const {
+    return e->GetDocument() == &batch_doc_ ? e->GetLineNum() + batch_line_ - 1 : e->GetLineNum();
+  }
+  // The chunk cut out of `container` by the splitter, or nullptr (its children are in the DOM).
+  const BulkChunk* ChunkOf(const XMLElement* container) const;
+  // Direct children of `container` named `child`: counted, and visited in order (the element
+  // passed to `fn` lives until `fn` returns).
+  std::uint64_t CountChildren(const XMLElement* container, const char* child) const;
+  Status ForEachChild(const XMLElement* container, const char* child,
+                      const std::function<Status(const XMLElement*)>& fn);
   std::string Ns(const char* local) const { return prefix_ + local; }
   const XMLElement* Child(const XMLElement* e, const char* name) const {
     return e->FirstChildElement(name);
@@ -132,8 +150,12 @@ class XmlReader {
   void ComputeBounds();
 
   std::span<const std::uint8_t> bytes_;
+  XmlReadOptions options_;
   Diagnostics& diag_;
   tinyxml2::XMLDocument doc_;
+  std::optional<BulkSplit> bulk_;
+  tinyxml2::XMLDocument batch_doc_;  // reused for every batch
+  int batch_line_ = 1;
   bool ours_ = false;
   std::string prefix_;
   model::Asset asset_;
@@ -230,10 +252,61 @@ Status XmlReader::TextIndices(const XMLElement* e, model::IndexBuffer& ib) const
   return Status::Ok();
 }
 
+const BulkChunk* XmlReader::ChunkOf(const XMLElement* container) const {
+  if (!bulk_ || container->GetDocument() != &doc_) return nullptr;
+  unsigned index = 0;
+  if (container->QueryUnsignedAttribute(kBulkAttribute, &index) != tinyxml2::XML_SUCCESS ||
+      index >= bulk_->chunks.size())
+    return nullptr;
+  const BulkChunk& c = bulk_->chunks[index];
+  // Only the element the splitter marked (a document cannot borrow another's content).
+  if (c.container != container->Name() || c.line != container->GetLineNum()) return nullptr;
+  return &c;
+}
+
+std::uint64_t XmlReader::CountChildren(const XMLElement* container, const char* child) const {
+  if (const BulkChunk* c = ChunkOf(container)) return c->children;
+  std::uint64_t n = 0;
+  for (const XMLElement* e = container->FirstChildElement(child); e;
+       e = e->NextSiblingElement(child))
+    ++n;
+  return n;
+}
+
+Status XmlReader::ForEachChild(const XMLElement* container, const char* child,
+                               const std::function<Status(const XMLElement*)>& fn) {
+  const BulkChunk* c = ChunkOf(container);
+  if (c == nullptr) {
+    for (const XMLElement* e = container->FirstChildElement(child); e;
+         e = e->NextSiblingElement(child))
+      RETURN_IF_ERROR(fn(e));
+    return Status::Ok();
+  }
+  for (const BulkBatch& b : c->batches) {
+    batch_line_ = b.line;
+    const tinyxml2::XMLError parsed =
+        batch_doc_.Parse(reinterpret_cast<const char*>(bytes_.data()) + b.begin, b.end - b.begin);
+    if (parsed == tinyxml2::XML_ERROR_EMPTY_DOCUMENT) continue;  // whitespace, comments only
+    if (parsed != tinyxml2::XML_SUCCESS) {
+      std::string what = batch_doc_.ErrorStr() ? batch_doc_.ErrorStr() : "malformed XML";
+      // tinyxml2 names its own (batch) line in the text; the location is the document's.
+      return InvalidInput("malformed XML: " + what,
+                          "line " + std::to_string(batch_doc_.ErrorLineNum() + b.line - 1));
+    }
+    for (const XMLElement* e = batch_doc_.FirstChildElement(child); e;
+         e = e->NextSiblingElement(child))
+      RETURN_IF_ERROR(fn(e));
+  }
+  batch_doc_.Clear();
+  return Status::Ok();
+}
+
 Result<model::Asset> XmlReader::Run() {
   if (bytes_.empty()) return InvalidInput("empty file: not an Ogre XML mesh", "line 1");
-  if (doc_.Parse(reinterpret_cast<const char*>(bytes_.data()), bytes_.size()) !=
-      tinyxml2::XML_SUCCESS) {
+  if (options_.bulk) bulk_ = SplitBulk(bytes_, options_.bulk_min_bytes, options_.bulk_batch_bytes);
+  const char* text = bulk_ ? bulk_->skeleton.data() : reinterpret_cast<const char*>(bytes_.data());
+  const std::size_t size = bulk_ ? bulk_->skeleton.size() : bytes_.size();
+  if (doc_.Parse(text, size) != tinyxml2::XML_SUCCESS) {
     std::string what = doc_.ErrorStr() ? doc_.ErrorStr() : "malformed XML";
     return InvalidInput("malformed XML: " + what, "line " + std::to_string(doc_.ErrorLineNum()));
   }
@@ -397,18 +470,19 @@ Status XmlReader::ReadGeometry(const XMLElement* g, model::VertexData& vd) {
     }
     // Count first, so the buffer is allocated once and a wrong vertexcount is an error
     // before anything is decoded.
-    std::uint64_t vertices = 0;
-    for (const XMLElement* v = vb->FirstChildElement("vertex"); v;
-         v = v->NextSiblingElement("vertex"))
-      ++vertices;
+    const std::uint64_t vertices = CountChildren(vb, "vertex");
     if (vertices != vd.vertex_count)
       return Error(vb, "vertexcount=\"" + std::to_string(vd.vertex_count) + "\" but " +
                            std::to_string(vertices) + " <vertex> elements");
     b.data.assign(std::size_t{vd.vertex_count} * b.vertex_size, 0);
     std::uint8_t* out = b.data.data();
-    for (const XMLElement* v = vb->FirstChildElement("vertex"); v;
-         v = v->NextSiblingElement("vertex"), out += b.vertex_size)
-      RETURN_IF_ERROR(ReadVertex(v, els, out, b.vertex_size));
+    const std::uint16_t stride = b.vertex_size;
+    Status read = ForEachChild(vb, "vertex", [&](const XMLElement* v) {
+      Status s = ReadVertex(v, els, out, stride);
+      out += stride;
+      return s;
+    });
+    if (!read.ok()) return read;
   }
   for (const VertexElement& e : vd.elements)
     if (vd.FindBuffer(e.source) == nullptr)
@@ -650,9 +724,7 @@ Status XmlReader::ReadFaces(const XMLElement* s, model::SubMesh& sm) {
   int corners = op == model::kLineList ? 2 : 3;
   if (op != model::kTriangleList && !strip && op != model::kLineList)
     return Error(faces, "<faces> cannot describe operationtype " + model::OperationName(op));
-  std::uint64_t count = 0;
-  for (const XMLElement* f = faces->FirstChildElement("face"); f; f = f->NextSiblingElement("face"))
-    ++count;
+  const std::uint64_t count = CountChildren(faces, "face");
   std::uint64_t stated = count;
   RETURN_IF_ERROR(UInt(faces, "count", 0xFFFFFFFFu, stated, false));
   if (stated != count)
@@ -661,16 +733,18 @@ Status XmlReader::ReadFaces(const XMLElement* s, model::SubMesh& sm) {
   sm.index.indices.reserve(strip ? count + 2 : count * corners);
   static const char* const kNames[3] = {"v1", "v2", "v3"};
   bool first = true;
-  for (const XMLElement* f = faces->FirstChildElement("face"); f;
-       f = f->NextSiblingElement("face")) {
+  Status read = ForEachChild(faces, "face", [&](const XMLElement* f) {
     int want = strip && !first ? 1 : corners;
     first = false;
     for (int k = 0; k < want; ++k) {
       std::uint64_t v = 0;
-      RETURN_IF_ERROR(UInt(f, kNames[k], 0xFFFFFFFFu, v));
+      Status st = UInt(f, kNames[k], 0xFFFFFFFFu, v);
+      if (!st.ok()) return st;
       sm.index.indices.push_back(static_cast<std::uint32_t>(v));
     }
-  }
+    return Status::Ok();
+  });
+  if (!read.ok()) return read;
   return CheckIndices(faces, sm);
 }
 
@@ -1044,8 +1118,9 @@ Status XmlReader::ReadExtras(const XMLElement* root) {
 
 }  // namespace
 
-Result<model::Asset> Read(std::span<const std::uint8_t> bytes, Diagnostics& diag) {
-  XmlReader reader(bytes, diag);
+Result<model::Asset> Read(std::span<const std::uint8_t> bytes, Diagnostics& diag,
+                          const XmlReadOptions& options) {
+  XmlReader reader(bytes, diag, options);
   return reader.Run();
 }
 
