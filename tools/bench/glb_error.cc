@@ -793,17 +793,21 @@ model::Asset FlatAsset(const Soup& s) {
   return a;
 }
 
-// Attribute deviation of a lossy output, vertex to vertex: for each decoded corner, the
-// original corners at its nearest original position (all of them: seams duplicate positions)
-// are its counterparts, and the smallest difference among them counts. The diff's own
-// attribute comparison (at closest surface points) suits lossless outputs only: once
-// positions move, the closest point of a thin part can be on its other side.
+// Attribute deviation of a lossy output, vertex to vertex. Quantization moves a vertex by up
+// to some largest displacement D, which the largest distance of a decoded corner from its
+// nearest original corner estimates (isolated vertices have no nearer stranger). The
+// counterparts of a decoded corner are the original corners within D of it (at least its
+// nearest, and all those at the same position: seams duplicate positions), and the smallest
+// difference among them counts: a lower estimate that does not confuse a vertex with its seam
+// neighbour. Corners among whose counterparts some original normal is zero (no direction;
+// writers substitute one) are left out of the normal figures. The diff's own attribute
+// comparison (at closest surface points) suits lossless outputs only: once positions move, the
+// closest point of a thin part can be on its other side.
 struct Deviation {
-  // Length of the difference of unit normals; original vertices with a zero normal are left out.
-  double normal_max = 0, normal_mean = 0;
-  double uv_max = 0, uv_mean = 0;  // UV units
-  double colour_max = 0;           // largest channel difference
-  double position_max = 0;         // decoded corner to its nearest original vertex
+  double normal_max = 0, normal_mean = 0;  // length of the difference of unit normals
+  double uv_max = 0, uv_mean = 0;          // UV units
+  double colour_max = 0;                   // largest channel difference
+  double position_max = 0;                 // decoded corner to its nearest original vertex
 };
 
 // Nearest original corners of a point: a k-d tree over the corners' positions.
@@ -878,23 +882,28 @@ Deviation AttributeDeviation(const Soup& original, const Soup& output, bool n, b
     double x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
     return x * x + y * y + z * z;
   };
+  std::vector<double> nearest(output.p.size());
+  for (std::size_t i = 0; i < output.p.size(); ++i) {
+    nearest[i] = std::sqrt(tree.Nearest2(output.p[i]));
+    r.position_max = std::max(r.position_max, nearest[i]);
+  }
+  // D, bounded so that a foreign output cannot make every corner a counterpart of every other.
+  const double reach = std::min(r.position_max, 1e-3 * diagonal);
   double n_sum = 0, uv_sum = 0;
   std::uint64_t n_count = 0;
   std::vector<std::uint32_t> near;
   for (std::size_t i = 0; i < output.p.size(); ++i) {
-    const Vec3& q = output.p[i];
-    const double best = tree.Nearest2(q);
-    // Counterparts: every original corner at that distance (rounding slack only).
-    const double limit = std::sqrt(best) * (1 + 1e-9) + 1e-12 * diagonal;
+    const double limit = std::max(nearest[i], reach) * (1 + 1e-9) + 1e-12 * diagonal;
     near.clear();
-    tree.Within(q, limit * limit, near);
-    r.position_max = std::max(r.position_max, std::sqrt(best));
+    tree.Within(output.p[i], limit * limit, near);
     double dn = INFINITY, du = INFINITY, dc = INFINITY;
+    bool zero_normal = false;
     for (std::uint32_t o : near) {
-      // A zero normal in the original (a degenerate vertex) has no direction to keep.
-      const Vec3& on = original.n[o];
-      if (n && (on[0] != 0 || on[1] != 0 || on[2] != 0))
+      if (n) {
+        const Vec3& on = original.n[o];
+        zero_normal = zero_normal || (on[0] == 0 && on[1] == 0 && on[2] == 0);
         dn = std::min(dn, std::sqrt(dist2(output.n[i], on)));
+      }
       if (uv)
         du = std::min(du, std::hypot(output.uv[i][0] - original.uv[o][0],
                                      output.uv[i][1] - original.uv[o][1]));
@@ -904,7 +913,7 @@ Deviation AttributeDeviation(const Soup& original, const Soup& output, bool n, b
         dc = std::min(dc, m);
       }
     }
-    if (n && dn < INFINITY) r.normal_max = std::max(r.normal_max, dn), n_sum += dn, ++n_count;
+    if (n && !zero_normal) r.normal_max = std::max(r.normal_max, dn), n_sum += dn, ++n_count;
     if (uv) r.uv_max = std::max(r.uv_max, du), uv_sum += du;
     if (c) r.colour_max = std::max(r.colour_max, dc);
   }
@@ -1064,8 +1073,8 @@ int main(int argc, char** argv) {
     return on ? std::string(buf) : std::string("-");
   };
   std::printf(
-      "attributes at the nearest original vertex (max / mean): normal %s / %s, uv %s / %s, "
-      "colour %s  [decoded vertex to nearest original vertex: %.6g]\n",
+      "attribute deviation (max / mean, best counterpart vertex): normal %s / %s, uv %s / %s, "
+      "colour %s  [largest displacement: %.6g]\n",
       show(cmp_n, dev.normal_max).c_str(), show(cmp_n, dev.normal_mean).c_str(),
       show(cmp_uv, dev.uv_max).c_str(), show(cmp_uv, dev.uv_mean).c_str(),
       show(cmp_c, dev.colour_max).c_str(), dev.position_max);

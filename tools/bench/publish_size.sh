@@ -10,7 +10,7 @@
 # Markdown on stdout (summary, then every output), progress on stderr.
 #   tools/bench/publish_size.sh [MESH...]     (default: every mesh of ../shared/corpus/ogre)
 # Needs a build with glb_error (tools/install-deps.sh --bench, plus nlohmann-json3-dev),
-# gltfpack, draco_transcoder, gzip, jq. Without `meshpress publish` (while it is being
+# gltfpack, draco_transcoder, gzip, jq, python3. Without `meshpress publish` (while it is being
 # written) the plain .glb comes from `assimp export` of a v1.8 copy and our rows are missing;
 # matching then aims at publish's default bound, 1e-4 of the diagonal.
 set -euo pipefail
@@ -18,7 +18,7 @@ cd "$(dirname "$0")/../.."
 mp=build/tools/meshpress
 ge=build/tools/bench/glb_error
 for t in "$mp" "$ge"; do [[ -x $t ]] || { echo "missing $t (build first)" >&2; exit 2; }; done
-for t in gltfpack draco_transcoder gzip jq; do
+for t in gltfpack draco_transcoder gzip jq python3; do
   command -v "$t" >/dev/null || { echo "missing $t" >&2; exit 2; }
 done
 if (($# == 0)); then
@@ -80,6 +80,28 @@ match() {
   echo "$best_bits $best_file"
 }
 gp_bits() { gltfpack -i "$plain" -o "$2" -cc -vp "$1"; }
+# gltfpack keeps TEXCOORD_0 only for materials with a texture, and ours have none (Ogre's
+# .material scripts are not read): a copy of the plain .glb whose materials all use a 1x1
+# texture makes it keep (and quantize) the UVs, for a comparison of the same data.
+textured() {
+  python3 - "$1" "$2" <<'PY'
+import base64, json, struct, sys
+b = open(sys.argv[1], 'rb').read()
+n = struct.unpack('<I', b[12:16])[0]
+j = json.loads(b[20:20 + n])
+png = base64.b64encode(base64.b64decode(
+    'iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mNk+M9QDwADhgGAWjR9awAAAABJRU5ErkJggg=='))
+j['images'] = [{'uri': 'data:image/png;base64,' + png.decode()}]
+j['textures'] = [{'source': 0}]
+for m in j.get('materials', []):
+    m.setdefault('pbrMetallicRoughness', {})['baseColorTexture'] = {'index': 0}
+s = json.dumps(j, separators=(',', ':')).encode()
+s += b' ' * (-len(s) % 4)
+rest = b[20 + n:]
+open(sys.argv[2], 'wb').write(struct.pack('<III', 0x46546C67, 2, 20 + len(s) + len(rest)) +
+                              struct.pack('<II', len(s), 0x4E4F534A) + s + rest)
+PY
+}
 dt_bits() { draco_transcoder -i "$plain" -o "$2" -qp "$1"; }
 
 for mesh in "$@"; do
@@ -123,6 +145,10 @@ for mesh in "$@"; do
     if ((gp_n > 1)) && gp_bits $((gp_n - 1)) "$d/gp1.glb" >/dev/null 2>&1; then
       row "$name" "gltfpack -cc -vp $((gp_n - 1)) (bracket)" "$d/gp1.glb" "$mesh" >/dev/null
     fi
+    if textured "$plain" "$d/tex.glb" &&
+      gltfpack -i "$d/tex.glb" -o "$d/gpt.glb" -cc -vp "$gp_n" >/dev/null 2>&1; then
+      row "$name" "gltfpack -cc -vp $gp_n, UVs kept" "$d/gpt.glb" "$mesh" >/dev/null
+    fi
   fi
   draco_transcoder -i "$plain" -o "$d/dt.glb" >>"$d/log" 2>&1 &&
     row "$name" "draco_transcoder" "$d/dt.glb" "$mesh" >/dev/null
@@ -140,26 +166,27 @@ awk -F'\t' '
     if ($2 == "meshpress publish") { og[$1] = $4; oe[$1] = $5 }
     else if ($2 == "gltfpack -cc") { gg[$1] = $4; ge[$1] = $5 }
     else if ($2 ~ /^gltfpack -cc -vp [0-9]+$/) { mg[$1] = $4; me[$1] = $5; mb[$1] = substr($2, 18) }
+    else if ($2 ~ /, UVs kept$/) { tg[$1] = $4 }
     else if ($2 == "draco_transcoder") { dg[$1] = $4 }
     else if ($2 ~ /^draco_transcoder -qp/) { xg[$1] = $4 } }
   END {
-    print "| mesh | ours gzip | ours error | gltfpack -cc gzip | error | ratio | gltfpack matched -vp | gzip | error | ratio | draco_transcoder gzip (default / matched) | goal |"
-    print "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+    print "| mesh | ours gzip | ours error | gltfpack -cc gzip | error | ratio | gltfpack matched -vp | gzip | error | ratio | matched, UVs kept: gzip | ratio | draco_transcoder gzip (default / matched) | goal |"
+    print "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
     for (m in order) list[order[m]] = m
     for (i = 1; i <= n; ++i) {
       m = list[i]
-      if (!(m in og)) { print "| " m " | - | - | " gg[m] " | " sprintf("%.2g", ge[m]) " | - | " mb[m] " | " mg[m] " | " sprintf("%.2g", me[m]) " | - | " dg[m] " / " xg[m] " | - |"; continue }
+      if (!(m in og)) { print "| " m " | - | - | " gg[m] " | " sprintf("%.2g", ge[m]) " | - | " mb[m] " | " mg[m] " | " sprintf("%.2g", me[m]) " | - | " tg[m] " | - | " dg[m] " / " xg[m] " | - |"; continue }
       # goal: smaller than gltfpack -cc after gzip at equal or lower error (the default run when
       # its error is not below ours, else the matched run)
       ref = (ge[m] + 0 >= oe[m] * (1 - 1e-9)) ? gg[m] : mg[m]
       goal = (og[m] + 0 < ref + 0) ? "met" : "**not met**"; total++; if (goal == "met") met++
-      printf "| %s | %s | %.2g | %s | %.2g | %s | %s | %s | %.2g | %s | %s / %s | %s |\n", m, og[m], oe[m], gg[m], ge[m], ratio(gg[m], og[m]), mb[m], mg[m], me[m], ratio(mg[m], og[m]), dg[m], xg[m], goal
+      printf "| %s | %s | %.2g | %s | %.2g | %s | %s | %s | %.2g | %s | %s | %s | %s / %s | %s |\n", m, og[m], oe[m], gg[m], ge[m], ratio(gg[m], og[m]), mb[m], mg[m], me[m], ratio(mg[m], og[m]), tg[m], ratio(tg[m], og[m]), dg[m], xg[m], goal
     }
     if (total) printf "\nGoal met on %d of %d meshes.\n", met, total
   }' "$rows"
 printf '\nEvery output (error: symmetric Hausdorff distance / diagonal; normal: largest |n - n0| of\n'
-printf 'unit normals at the nearest original vertex; uv: largest UV distance there; ratio: gzip\n'
-printf 'bytes / ours):\n\n'
+printf 'unit normals, uv: largest UV distance, both to the best original vertex within the largest\n'
+printf 'vertex displacement; ratio: gzip bytes / ours):\n\n'
 echo '| mesh | tool | bytes | gzip bytes | error | ratio to ours | attributes | normal | uv |'
 echo '| --- | --- | --- | --- | --- | --- | --- | --- | --- |'
 awk -F'\t' '
