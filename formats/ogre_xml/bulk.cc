@@ -2,6 +2,8 @@
 #include "formats/ogre_xml/bulk.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cstring>
 #include <string_view>
 
@@ -18,26 +20,45 @@ bool NameChar(char c) {
   return c != ' ' && c != '\t' && c != '\n' && c != '\r' && c != '>' && c != '/' && c != '=';
 }
 
+// Newlines in [p, end), eight bytes at a time.
+std::size_t CountNewlines(const char* p, const char* end) {
+  std::size_t n = 0;
+  for (; p + 8 <= end; p += 8) {
+    std::uint64_t w;
+    std::memcpy(&w, p, 8);
+    const std::uint64_t x = w ^ 0x0A0A0A0A0A0A0A0Aull;  // '\n' bytes become zero
+    const std::uint64_t t = ((x & 0x7F7F7F7F7F7F7F7Full) + 0x7F7F7F7F7F7F7F7Full) | x;
+    n += static_cast<std::size_t>(std::popcount(~t & 0x8080808080808080ull));
+  }
+  for (; p < end; ++p) n += *p == '\n';
+  return n;
+}
+
+// Positions in the document, with line numbers counted lazily (only where one is asked for,
+// in one pass over the bytes in between).
 class Scanner {
  public:
   explicit Scanner(std::string_view s) : s_(s) {}
 
-  // Moves to `to`, counting lines.
-  void Advance(std::size_t to) {
-    line_ += static_cast<int>(std::count(s_.begin() + static_cast<std::ptrdiff_t>(pos_),
-                                         s_.begin() + static_cast<std::ptrdiff_t>(to), '\n'));
-    pos_ = to;
+  // `at` must not precede the previous call's position.
+  int LineAt(std::size_t at) {
+    line_ += static_cast<int>(CountNewlines(s_.data() + counted_, s_.data() + at));
+    counted_ = at;
+    return line_;
   }
   // Skips past `terminator` found at or after pos_; false when there is none.
   bool SkipPast(std::string_view terminator) {
     const std::size_t at = s_.find(terminator, pos_);
     if (at == std::string_view::npos) return false;
-    Advance(at + terminator.size());
+    pos_ = at + terminator.size();
     return true;
   }
 
   std::string_view s_;
   std::size_t pos_ = 0;
+
+ private:
+  std::size_t counted_ = 0;  // line_ is the line of this position
   int line_ = 1;
 };
 
@@ -49,46 +70,66 @@ struct Tag {
 
 // Reads the markup at sc.pos_ (a '<'); false when it does not end.
 bool ReadTag(Scanner& sc, Tag& tag) {
-  std::string_view s = sc.s_;
+  const std::string_view s = sc.s_;
   tag.begin = sc.pos_;
-  const std::string_view rest = s.substr(sc.pos_);
-  if (rest.starts_with("<!--")) {
+  const char* p = s.data() + sc.pos_;
+  const char* const end = s.data() + s.size();
+  if (end - p >= 2 && (p[1] == '!' || p[1] == '?')) {
+    const std::string_view rest(p, static_cast<std::size_t>(end - p));
     tag.kind = Tag::kOther;
-    return sc.SkipPast("-->");
+    if (rest.starts_with("<!--")) return sc.SkipPast("-->");
+    if (rest.starts_with("<![CDATA[")) return sc.SkipPast("]]>");
+    if (rest.starts_with("<?")) return sc.SkipPast("?>");
+    return sc.SkipPast(">");  // DOCTYPE and the like (no internal subsets in meshes)
   }
-  if (rest.starts_with("<![CDATA[")) {
-    tag.kind = Tag::kOther;
-    return sc.SkipPast("]]>");
+  const bool is_end = end - p >= 2 && p[1] == '/';
+  const char* q = p + (is_end ? 2 : 1);
+  const char* name_begin = q;
+  while (q < end && NameChar(*q)) ++q;
+  tag.name = std::string_view(name_begin, static_cast<std::size_t>(q - name_begin));
+  // The tag ends at the first '>' outside a quoted attribute value ('>' may appear inside
+  // one); a table finds the next '>' or quote in one test per byte.
+  static constexpr auto kStop = [] {
+    std::array<bool, 256> t{};
+    t['>'] = t['"'] = t['\''] = true;
+    return t;
+  }();
+  for (;;) {
+    while (q < end && !kStop[static_cast<unsigned char>(*q)]) ++q;
+    if (q == end) return false;
+    if (*q == '>') break;
+    const char quote = *q++;
+    while (q < end && *q != quote) ++q;
+    if (q == end) return false;
+    ++q;
   }
-  if (rest.starts_with("<?")) {
-    tag.kind = Tag::kOther;
-    return sc.SkipPast("?>");
-  }
-  if (rest.starts_with("<!")) {  // DOCTYPE and the like (no internal subsets in meshes)
-    tag.kind = Tag::kOther;
-    return sc.SkipPast(">");
-  }
-  const bool end = rest.starts_with("</");
-  std::size_t i = sc.pos_ + (end ? 2 : 1);
-  const std::size_t name_begin = i;
-  while (i < s.size() && NameChar(s[i])) ++i;
-  tag.name = s.substr(name_begin, i - name_begin);
-  // Attributes: a '>' inside a quoted value does not end the tag.
-  char quote = 0;
-  for (; i < s.size(); ++i) {
-    const char c = s[i];
-    if (quote) {
-      if (c == quote) quote = 0;
-    } else if (c == '"' || c == '\'') {
-      quote = c;
-    } else if (c == '>') {
-      break;
+  if (tag.name.empty()) return false;
+  tag.kind = is_end ? Tag::kEnd : (q[-1] == '/' ? Tag::kEmpty : Tag::kStart);
+  sc.pos_ = static_cast<std::size_t>(q - s.data()) + 1;
+  return true;
+}
+
+// The first "<name" at or after `from` (before `to`) followed by a character that ends a tag
+// name, or npos. Horspool's search with a byte table: these needles start with the
+// document's most common byte, on which memchr-based searches crawl.
+std::size_t FindTagStart(std::string_view s, std::string_view open, std::size_t from,
+                         std::size_t to) {
+  const std::size_t m = open.size();
+  std::array<std::size_t, 256> shift;
+  shift.fill(m);
+  for (std::size_t i = 0; i + 1 < m; ++i) shift[static_cast<unsigned char>(open[i])] = m - 1 - i;
+  const char* const base = s.data();
+  const unsigned char last = static_cast<unsigned char>(open[m - 1]);
+  for (std::size_t at = from; at + m <= to;) {
+    const unsigned char c = static_cast<unsigned char>(base[at + m - 1]);
+    if (c == last && std::memcmp(base + at, open.data(), m - 1) == 0) {
+      if (at + m < s.size() && !NameChar(base[at + m])) return at;
+      at += 1;
+    } else {
+      at += shift[c];
     }
   }
-  if (i >= s.size() || tag.name.empty()) return false;
-  tag.kind = end ? Tag::kEnd : (s[i - 1] == '/' ? Tag::kEmpty : Tag::kStart);
-  sc.Advance(i + 1);
-  return true;
+  return std::string_view::npos;
 }
 
 }  // namespace
@@ -105,8 +146,7 @@ std::optional<BulkSplit> SplitBulk(std::span<const std::uint8_t> doc, std::size_
   while (true) {
     const std::size_t lt = s.find('<', sc.pos_);
     if (lt == std::string_view::npos) break;
-    sc.Advance(lt);
-    const int tag_line = sc.line_;
+    sc.pos_ = lt;
     Tag tag;
     if (!ReadTag(sc, tag)) return std::nullopt;
     if (tag.kind != Tag::kStart) continue;
@@ -115,47 +155,33 @@ std::optional<BulkSplit> SplitBulk(std::span<const std::uint8_t> doc, std::size_
       if (tag.name == k.container) kind = &k;
     if (kind == nullptr) continue;
 
-    // A bulk container: scan its content, counting and cutting between direct children.
+    // A bulk container: its content runs to the first "</container" (if that one is inside
+    // a comment or CDATA, the last batch ends in an unterminated comment, which tinyxml2
+    // rejects, and the reader starts again on the whole document).
     BulkChunk chunk;
     chunk.container = std::string(kind->container);
-    chunk.line = tag_line;
+    chunk.line = sc.LineAt(tag.begin);
     const std::size_t content_begin = sc.pos_;
-    const int content_line = sc.line_;
-    BulkBatch batch{content_begin, content_begin, content_line};
-    int depth = 1;
-    std::size_t content_end = 0;
-    while (content_end == 0) {
-      const std::size_t next = s.find('<', sc.pos_);
-      if (next == std::string_view::npos) return std::nullopt;
-      sc.Advance(next);
-      Tag t;
-      if (!ReadTag(sc, t)) return std::nullopt;
-      switch (t.kind) {
-        case Tag::kStart:
-          if (depth == 1 && t.name == kind->child) ++chunk.children;
-          ++depth;
-          break;
-        case Tag::kEmpty:
-          if (depth == 1 && t.name == kind->child) ++chunk.children;
-          break;
-        case Tag::kEnd:
-          if (--depth == 0) {
-            if (t.name != kind->container) return std::nullopt;
-            content_end = t.begin;
-          }
-          break;
-        case Tag::kOther:
-          break;
-      }
-      // Between direct children: close the batch once it is big enough.
-      if (depth == 1 && sc.pos_ - batch.begin >= batch_bytes) {
-        batch.end = sc.pos_;
-        chunk.batches.push_back(batch);
-        batch = {sc.pos_, sc.pos_, sc.line_};
-      }
+    const std::string close = "</" + chunk.container;
+    const std::size_t content_end = FindTagStart(s, close, content_begin, s.size());
+    if (content_end == std::string_view::npos) return std::nullopt;
+    std::size_t after = content_end + close.size();
+    while (after < s.size() &&
+           (s[after] == ' ' || s[after] == '\t' || s[after] == '\r' || s[after] == '\n'))
+      ++after;
+    if (after >= s.size() || s[after] != '>') return std::nullopt;
+    // Batches end before a child's start tag (a cut inside a comment, CDATA or a nested
+    // element of the same name makes that batch malformed: again the whole document).
+    const std::string open = "<" + std::string(kind->child);
+    const int first_line = sc.LineAt(content_begin);  // in order: LineAt only moves on
+    std::size_t begin = content_begin;
+    while (content_end - begin > batch_bytes) {
+      const std::size_t cut = FindTagStart(s, open, begin + batch_bytes, content_end);
+      if (cut == std::string_view::npos) break;
+      chunk.batches.push_back({begin, cut, sc.LineAt(begin)});
+      begin = cut;
     }
-    batch.end = content_end;
-    if (batch.end > batch.begin) chunk.batches.push_back(batch);
+    chunk.batches.push_back({begin, content_end, sc.LineAt(begin)});
 
     // Skeleton: everything up to the start tag's '>', the marker attribute, then the cut
     // content's newlines, then on from the end tag.
@@ -164,11 +190,10 @@ std::optional<BulkSplit> SplitBulk(std::span<const std::uint8_t> doc, std::size_
     out.skeleton += ' ';
     out.skeleton += kBulkAttribute;
     out.skeleton += "=\"" + std::to_string(out.chunks.size()) + "\">";
-    out.skeleton.append(static_cast<std::size_t>(
-                            std::count(s.begin() + static_cast<std::ptrdiff_t>(content_begin),
-                                       s.begin() + static_cast<std::ptrdiff_t>(content_end), '\n')),
-                        '\n');
+    const int last_line = sc.LineAt(content_end);
+    out.skeleton.append(static_cast<std::size_t>(last_line - first_line), '\n');
     copied = content_end;
+    sc.pos_ = after + 1;
     out.chunks.push_back(std::move(chunk));
   }
   if (out.chunks.empty()) return std::nullopt;

@@ -8,12 +8,14 @@
 // cut. The content is then handed to tinyxml2 in batches of whole child elements, each
 // parsed into one reused XMLDocument, so memory stays bounded by a batch.
 //
-// The splitter is a tag scanner, not a parser: it knows comments, CDATA, processing
-// instructions, declarations and quoted attribute values, counts the containers' direct
-// children and finds batch boundaries between them. Whenever the document does something it
-// does not expect (an unterminated construct, a mismatched end tag inside a bulk element),
-// it gives up and the reader parses the whole document as before, so tinyxml2 still reports
-// every malformation with its line.
+// The splitter does not parse the content. Outside bulk elements it scans tags (comments,
+// CDATA, processing instructions, declarations and quoted attribute values included) to find
+// them; a bulk element's content ends at the first "</name" and its batches end before a
+// child's start tag ("<vertex", "<face"), both found with memmem. A cut that falls inside a
+// comment, CDATA or a nested element of the child's name leaves a batch malformed, which
+// tinyxml2 rejects; the reader then reads the whole document without batches (as it does
+// on any error in batched mode), so results and error messages are always those of
+// whole-document parsing.
 #pragma once
 
 #include <cstddef>
@@ -36,8 +38,7 @@ struct BulkBatch {
 struct BulkChunk {
   std::string container;           // "vertexbuffer" or "faces"
   int line = 1;                    // line of the container's start tag ('<')
-  std::uint64_t children = 0;      // direct children named as the container expects
-  std::vector<BulkBatch> batches;  // whole direct children, in order
+  std::vector<BulkBatch> batches;  // the content, cut before child start tags
 };
 
 struct BulkSplit {

@@ -85,6 +85,7 @@ class XmlReader {
         doc_(true, tinyxml2::PRESERVE_WHITESPACE),
         batch_doc_(true, tinyxml2::PRESERVE_WHITESPACE) {}
   Result<model::Asset> Run();
+  bool batched() const { return bulk_.has_value(); }
 
  private:
   // --- errors and attributes ---
@@ -98,9 +99,8 @@ class XmlReader {
   }
   // The chunk cut out of `container` by the splitter, or nullptr (its children are in the DOM).
   const BulkChunk* ChunkOf(const XMLElement* container) const;
-  // Direct children of `container` named `child`: counted, and visited in order (the element
-  // passed to `fn` lives until `fn` returns).
-  std::uint64_t CountChildren(const XMLElement* container, const char* child) const;
+  // Visits the direct children of `container` named `child`, in order (the element passed to
+  // `fn` lives until `fn` returns).
   Status ForEachChild(const XMLElement* container, const char* child,
                       const std::function<Status(const XMLElement*)>& fn);
   std::string Ns(const char* local) const { return prefix_ + local; }
@@ -158,6 +158,7 @@ class XmlReader {
   int batch_line_ = 1;
   bool ours_ = false;
   std::string prefix_;
+  std::string ns_value_, ns_w_ = "w";  // "mp:value" and "mp:w" in our documents
   model::Asset asset_;
 };
 
@@ -264,15 +265,6 @@ const BulkChunk* XmlReader::ChunkOf(const XMLElement* container) const {
   return &c;
 }
 
-std::uint64_t XmlReader::CountChildren(const XMLElement* container, const char* child) const {
-  if (const BulkChunk* c = ChunkOf(container)) return c->children;
-  std::uint64_t n = 0;
-  for (const XMLElement* e = container->FirstChildElement(child); e;
-       e = e->NextSiblingElement(child))
-    ++n;
-  return n;
-}
-
 Status XmlReader::ForEachChild(const XMLElement* container, const char* child,
                                const std::function<Status(const XMLElement*)>& fn) {
   const BulkChunk* c = ChunkOf(container);
@@ -290,7 +282,7 @@ Status XmlReader::ForEachChild(const XMLElement* container, const char* child,
     if (parsed != tinyxml2::XML_SUCCESS) {
       std::string what = batch_doc_.ErrorStr() ? batch_doc_.ErrorStr() : "malformed XML";
       // tinyxml2 names its own (batch) line in the text; the location is the document's.
-      return InvalidInput("malformed XML: " + what,
+      return InvalidInput("malformed XML in a batch: " + what,
                           "line " + std::to_string(batch_doc_.ErrorLineNum() + b.line - 1));
     }
     for (const XMLElement* e = batch_doc_.FirstChildElement(child); e;
@@ -320,6 +312,8 @@ Result<model::Asset> XmlReader::Run() {
     if (n.starts_with("xmlns:") && kNamespace == a->Value()) {
       ours_ = true;
       prefix_ = std::string(n.substr(6)) + ":";
+      ns_value_ = Ns("value");
+      ns_w_ = Ns("w");
     }
   }
   asset_.source.format = "ogre-xml";
@@ -470,18 +464,39 @@ Status XmlReader::ReadGeometry(const XMLElement* g, model::VertexData& vd) {
     }
     // Count first, so the buffer is allocated once and a wrong vertexcount is an error
     // before anything is decoded.
-    const std::uint64_t vertices = CountChildren(vb, "vertex");
+    // Count first, so the buffer is allocated once and a wrong vertexcount is an error
+    // before anything is decoded. Batched, the count comes with the decoding, and a
+    // vertexcount that the content cannot hold (a <vertex/> takes 9 bytes) is not allocated.
+    const BulkChunk* chunk = ChunkOf(vb);
+    std::uint64_t vertices = 0;
+    if (chunk == nullptr) {
+      for (const XMLElement* v = vb->FirstChildElement("vertex"); v;
+           v = v->NextSiblingElement("vertex"))
+        ++vertices;
+    } else {
+      const std::size_t bytes = chunk->batches.back().end - chunk->batches.front().begin;
+      vertices = vd.vertex_count <= bytes / 9 ? vd.vertex_count : bytes / 9 + 1;
+    }
     if (vertices != vd.vertex_count)
       return Error(vb, "vertexcount=\"" + std::to_string(vd.vertex_count) + "\" but " +
                            std::to_string(vertices) + " <vertex> elements");
     b.data.assign(std::size_t{vd.vertex_count} * b.vertex_size, 0);
     std::uint8_t* out = b.data.data();
+    std::uint8_t* const out_end = out + b.data.size();
     const std::uint16_t stride = b.vertex_size;
+    std::uint64_t read_count = 0;
     Status read = ForEachChild(vb, "vertex", [&](const XMLElement* v) {
+      if (++read_count > vd.vertex_count || out + stride > out_end)
+        return Error(vb, "more <vertex> elements than vertexcount=\"" +
+                             std::to_string(vd.vertex_count) + "\"");
       Status s = ReadVertex(v, els, out, stride);
       out += stride;
       return s;
     });
+    if (!read.ok()) return read;
+    if (read_count != vd.vertex_count)
+      return Error(vb, "vertexcount=\"" + std::to_string(vd.vertex_count) + "\" but " +
+                           std::to_string(read_count) + " <vertex> elements");
     if (!read.ok()) return read;
   }
   for (const VertexElement& e : vd.elements)
@@ -537,7 +552,8 @@ Status XmlReader::ReadOgreLayout(const XMLElement* vb, std::uint16_t source,
 
 Status XmlReader::ReadVertex(const XMLElement* vertex, const std::vector<const VertexElement*>& els,
                              std::uint8_t* out, std::uint16_t stride) {
-  if (const char* raw = NsAttr(vertex, "bytes")) {
+  // (Most vertices have no attributes: skip the lookup then.)
+  if (const char* raw = vertex->FirstAttribute() ? NsAttr(vertex, "bytes") : nullptr) {
     std::string bytes;
     if (!FromHex(raw, bytes) || bytes.size() != stride)
       return Error(vertex, "mp:bytes must hold " + std::to_string(stride) + " bytes in hex");
@@ -552,7 +568,7 @@ Status XmlReader::ReadVertex(const XMLElement* vertex, const std::vector<const V
     kids[n++] = c;
   std::array<bool, 32> used{};
   bool seen[16] = {};
-  const std::string value_name = ours_ ? Ns("value") : std::string();
+  const std::string& value_name = ns_value_;
   for (const VertexElement* e : els) {
     const char* name = OgreElementName(e->semantic);
     bool named = name != nullptr && (e->semantic == model::kTexCoord || !seen[e->semantic]);
@@ -613,8 +629,17 @@ Status XmlReader::ReadComponents(const XMLElement* x, const VertexElement& el, b
   } else if (el.semantic == model::kTexCoord) {
     static const char* const kNames[4] = {"u", "v", "w", "x"};
     const double scale = TexcoordScale(el.type);
+    // One pass over the attributes instead of a lookup per component (this is the hot loop
+    // of big documents).
+    const char* values[4] = {};
+    for (const XMLAttribute* a = x->FirstAttribute(); a; a = a->Next()) {
+      const char* n = a->Name();
+      if (n[0] == 0 || n[1] != 0) continue;
+      const int k = n[0] == 'u' ? 0 : n[0] == 'v' ? 1 : n[0] == 'w' ? 2 : n[0] == 'x' ? 3 : -1;
+      if (k >= 0) values[k] = a->Value();
+    }
     for (int k = 0; k < info.components; ++k) {
-      const char* s = x->Attribute(kNames[k]);
+      const char* s = values[k];
       if (s == nullptr) return Error(x, std::string("missing attribute ") + kNames[k]);
       bool ok = scale == 1.0 ? number(s, v[k]) : ParseDouble(s, v[k]);
       if (!ok) return Error(x, std::string(kNames[k]) + "=\"" + s + "\" is not a finite number");
@@ -623,10 +648,20 @@ Status XmlReader::ReadComponents(const XMLElement* x, const VertexElement& el, b
   } else {
     static const char* const kNames[4] = {"x", "y", "z", "w"};
     int ogre_components = (el.semantic == model::kTangent && info.components == 4) ? 4 : 3;
-    const std::string w = ours_ ? Ns("w") : "w";
+    const std::string& w = ns_w_;
+    const char* values[4] = {};  // one pass over the attributes, as for texture coordinates
+    for (const XMLAttribute* a = x->FirstAttribute(); a; a = a->Next()) {
+      const char* n = a->Name();
+      int k = -1;
+      if (n[0] != 0 && n[1] == 0) k = n[0] == 'x' ? 0 : n[0] == 'y' ? 1 : n[0] == 'z' ? 2 : -1;
+      if (k < 0 && info.components == 4 &&
+          std::strcmp(n, ogre_components == 4 ? "w" : w.c_str()) == 0)
+        k = 3;
+      if (k >= 0) values[k] = a->Value();
+    }
     for (int k = 0; k < info.components; ++k) {
       const char* name = k < ogre_components ? kNames[k] : w.c_str();
-      const char* s = x->Attribute(name);
+      const char* s = values[k];
       if (s == nullptr) return Error(x, std::string("missing attribute ") + name);
       if (!number(s, v[k]))
         return Error(x, std::string(name) + "=\"" + s + "\" is not a finite number");
@@ -724,15 +759,26 @@ Status XmlReader::ReadFaces(const XMLElement* s, model::SubMesh& sm) {
   int corners = op == model::kLineList ? 2 : 3;
   if (op != model::kTriangleList && !strip && op != model::kLineList)
     return Error(faces, "<faces> cannot describe operationtype " + model::OperationName(op));
-  const std::uint64_t count = CountChildren(faces, "face");
+  const BulkChunk* chunk = ChunkOf(faces);
+  std::uint64_t count = 0;
+  if (chunk == nullptr) {
+    for (const XMLElement* f = faces->FirstChildElement("face"); f;
+         f = f->NextSiblingElement("face"))
+      ++count;
+  } else {  // batched: counted while reading; reserve no more than the content can hold
+    const std::size_t bytes = chunk->batches.back().end - chunk->batches.front().begin;
+    RETURN_IF_ERROR(UInt(faces, "count", 0xFFFFFFFFu, count, false));
+    count = std::min<std::uint64_t>(count, bytes / 7);
+  }
   std::uint64_t stated = count;
   RETURN_IF_ERROR(UInt(faces, "count", 0xFFFFFFFFu, stated, false));
-  if (stated != count)
+  if (chunk == nullptr && stated != count)
     return Error(faces, "count=\"" + std::to_string(stated) + "\" but " + std::to_string(count) +
                             " <face> elements");
   sm.index.indices.reserve(strip ? count + 2 : count * corners);
   static const char* const kNames[3] = {"v1", "v2", "v3"};
   bool first = true;
+  std::uint64_t read_count = 0;
   Status read = ForEachChild(faces, "face", [&](const XMLElement* f) {
     int want = strip && !first ? 1 : corners;
     first = false;
@@ -742,9 +788,13 @@ Status XmlReader::ReadFaces(const XMLElement* s, model::SubMesh& sm) {
       if (!st.ok()) return st;
       sm.index.indices.push_back(static_cast<std::uint32_t>(v));
     }
+    ++read_count;
     return Status::Ok();
   });
   if (!read.ok()) return read;
+  if (chunk != nullptr && faces->Attribute("count") && read_count != stated)
+    return Error(faces, "count=\"" + std::to_string(stated) + "\" but " +
+                            std::to_string(read_count) + " <face> elements");
   return CheckIndices(faces, sm);
 }
 
@@ -1120,7 +1170,21 @@ Status XmlReader::ReadExtras(const XMLElement* root) {
 
 Result<model::Asset> Read(std::span<const std::uint8_t> bytes, Diagnostics& diag,
                           const XmlReadOptions& options) {
-  XmlReader reader(bytes, diag, options);
+  if (options.bulk) {
+    // Batched first; on any error, the whole document again, so that what is reported is
+    // always what whole-document parsing reports (bulk.h).
+    Diagnostics batched_diag;
+    XmlReader reader(bytes, batched_diag, options);
+    Result<model::Asset> r = reader.Run();
+    if (r.ok() || !reader.batched()) {
+      for (const Warning& w : batched_diag.warnings())
+        w.loss ? diag.Warn(w.part, w.message) : diag.Note(w.part, w.message);
+      return r;
+    }
+  }
+  XmlReadOptions whole = options;
+  whole.bulk = false;
+  XmlReader reader(bytes, diag, whole);
   return reader.Run();
 }
 

@@ -56,7 +56,9 @@ Result<FileBytes> FileBytes::Open(const std::string& path) {
   if (fd < 0) return IoError("cannot open", path);
   struct stat st {};
   if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
-    void* p = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+    // MAP_POPULATE: map every page now, in one go, instead of one fault at a time.
+    void* p = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ,
+                     MAP_PRIVATE | MAP_POPULATE, fd, 0);
     if (p != MAP_FAILED) {
       ::close(fd);
       f.data_ = static_cast<const std::uint8_t*>(p);
