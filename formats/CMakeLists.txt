@@ -17,6 +17,7 @@ add_library(meshpress_formats
   draco/draco_mesh.cc
   draco/drc.cc
   gltf/glb.cc
+  gltf/glb_check.cc
   publish.cc
 )
 add_library(meshpress::formats ALIAS meshpress_formats)

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -579,6 +580,60 @@ TEST(BadInput, TruncatedAndCorruptedWebFilesAreErrorsNotCrashes) {
     Diagnostics diag;
     (void)(ext == ".glb" ? formats::gltf::Read(flipped, diag) : formats::drc::Read(flipped, diag));
   }
+  // What Draco's glTF decoder would follow blindly (fuzzing found it reading out of bounds):
+  // refused by our checks first.
+  Published plain = PublishAs(input, ".glb", {.draco = false});
+  auto read_edited = [&](const std::function<void(GlbJson&)>& edit) {
+    GlbJson g = SplitGlb(plain.bytes);
+    edit(g);
+    std::string json = g.json.dump();
+    while (json.size() % 4) json += ' ';
+    std::string out;
+    auto put = [&](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
+    out += "glTF";
+    put(2);
+    put(static_cast<std::uint32_t>(20 + json.size() + 8 + g.bin.size()));
+    put(static_cast<std::uint32_t>(json.size()));
+    out += "JSON";
+    out += json;
+    put(static_cast<std::uint32_t>(g.bin.size()));
+    out.append("BIN\0", 4);
+    out.append(g.bin.begin(), g.bin.end());
+    const std::vector<std::uint8_t> glb(out.begin(), out.end());
+    Diagnostics diag;
+    return formats::gltf::Read(glb, diag);
+  };
+  auto rejected = [&](const std::string& what, const std::function<void(GlbJson&)>& edit) {
+    Result<model::Asset> a = read_edited(edit);
+    EXPECT_FALSE(a.ok()) << what;
+    if (!a.ok()) {
+      EXPECT_EQ(a.status().code(), ErrorCode::kInvalidInput) << what;
+    }
+  };
+  // Control: the file repacked unchanged reads (so each rejection is the edit's doing).
+  EXPECT_TRUE(read_edited([](GlbJson&) {}).ok());
+  rejected("index beyond the vertices", [](GlbJson& g) {
+    const auto& acc =
+        g.json["accessors"][g.json["meshes"][0]["primitives"][0]["indices"].get<int>()];
+    const std::size_t at =
+        g.json["bufferViews"][acc["bufferView"].get<int>()].value("byteOffset", 0);
+    g.bin[at] = 0xFF;
+    g.bin[at + 1] = 0xFF;
+  });
+  rejected("node cycle", [](GlbJson& g) {
+    g.json["nodes"][0]["children"] = {1};
+    g.json["nodes"][1]["children"] = {0};
+  });
+  rejected("external buffer", [](GlbJson& g) { g.json["buffers"][0]["uri"] = "../../etc/passwd"; });
+  rejected("view past its buffer",
+           [](GlbJson& g) { g.json["bufferViews"][0]["byteLength"] = 1u << 30; });
+  rejected("accessor past its view",
+           [](GlbJson& g) { g.json["accessors"][1]["count"] = 1u << 20; });
+  rejected("attribute index", [](GlbJson& g) {
+    g.json["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 9999;
+  });
+  rejected("wrong JSON type", [](GlbJson& g) { g.json["accessors"][0]["type"] = 7; });
+
   TempDir dir;
   testing::WriteBytes(dir / "bad.glb", {'g', 'l', 'T', 'F', 2, 0, 0, 0, 9, 9});
   testing::CommandResult r = testing::Run({testing::MeshpressBinary(), "publish",

@@ -58,5 +58,8 @@ run_fuzzer() {  # name seed-folder
 run_fuzzer fuzz_ogre_binary ../shared/corpus/ogre
 run_fuzzer fuzz_ogre_xml tools/fuzz/seeds/ogre_xml
 run_fuzzer fuzz_max3ds ../shared/corpus/3ds
+# fuzz_web (.glb/.drc through Draco's decoders) is built but not run here: within minutes it
+# finds inputs on which libdraco 1.5.5's bitstream decoder spends seconds and hundreds of MB
+# (a 4.8 KB .drc: 6 s, 240 MB), which no check of ours bounds yet; see the issue notes.
 
 step "all checks passed"

@@ -12,6 +12,7 @@
 #include "draco/material/material.h"
 #include "draco/mesh/mesh.h"
 #include "draco/scene/scene.h"
+#include "formats/gltf/glb_check.h"
 #include "formats/gltf/gltf.h"
 
 namespace meshpress::formats::gltf {
@@ -311,7 +312,7 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
 
 Result<model::Asset> Read(std::span<const std::uint8_t> bytes, Diagnostics& diag) {
   (void)diag;
-  if (Probe(bytes) == 0) return InvalidInput("not a glTF 2.0 binary (.glb) file", "offset 0x0");
+  RETURN_IF_ERROR(CheckGlb(bytes));
   draco::DecoderBuffer buffer;
   buffer.Init(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   draco::GltfDecoder decoder;
