@@ -50,6 +50,25 @@ std::vector<std::filesystem::path> TriangleCorpus() {
   return out;
 }
 
+// Triangles with two corners at one position: Draco's encoder drops them (with a warning).
+bool Degenerate(const diff::SurfaceTriangle& t) {
+  return t.p[0] == t.p[1] || t.p[1] == t.p[2] || t.p[0] == t.p[2];
+}
+
+// Triangles per submesh that Draco keeps.
+std::vector<std::uint64_t> DracoTriangles(const model::Asset& a) {
+  std::vector<std::uint64_t> n(a.submeshes.size(), 0);
+  for (const diff::SurfaceTriangle& t : diff::BuildSurface(a).triangles)
+    if (!Degenerate(t)) ++n[t.submesh];
+  return n;
+}
+
+std::uint64_t Sum(const std::vector<std::uint64_t>& v) {
+  std::uint64_t s = 0;
+  for (std::uint64_t x : v) s += x;
+  return s;
+}
+
 struct Published {
   std::vector<std::uint8_t> bytes;
   publish::PublishReport report;
@@ -185,7 +204,12 @@ TEST(DracoDecoder, DecodesEveryCorpusDrcWithOurCountsWithinTheReportedError) {
     std::uint64_t faces = 0;
     const model::Asset decoded = ParsePly(testing::ReadBytes(dir / "m.ply"), &faces);
     EXPECT_EQ(faces, p.report.triangles);
-    EXPECT_EQ(faces, model::ComputeStats(Optimized(input)).triangles);
+    const model::Asset optimized = Optimized(input);
+    const std::uint64_t all = model::ComputeStats(optimized).triangles,
+                        kept = Sum(DracoTriangles(optimized));
+    EXPECT_EQ(faces, kept);
+    // Every triangle is there but the zero-area ones Draco drops, and those are warned.
+    EXPECT_EQ(p.diag.Names("degenerate_triangles"), kept != all);
     // Positions: every decoded vertex within the requested error of an encoded one and back,
     // and the reported error is what we measure here from draco_decoder's output.
     const double deviation = diff::VertexDeviation(Optimized(input), decoded);
@@ -383,7 +407,7 @@ TEST(DracoGlb, AttributesWithinQuantizationAndNamesKept) {
         for (int c = 0; c < 3; ++c)
           cells[key(t.p[c])].push_back({t.p[c], out.submeshes[s].uv[t.vertex[c]]});
     for (const auto& t : in.triangles) {
-      if (t.submesh != s) continue;
+      if (t.submesh != s || Degenerate(t)) continue;  // (not encoded, warned)
       for (int c = 0; c < 3; ++c) {
         const auto uv = in.submeshes[s].uv[t.vertex[c]];
         const auto k = key(t.p[c]);
@@ -433,10 +457,10 @@ TEST(Drc, SubmeshesMaterialsAndNamesSurvive) {
   Result<model::Asset> decoded = formats::drc::Read(p.bytes, diag);
   ASSERT_TRUE(decoded.ok());
   ASSERT_EQ(decoded->submeshes.size(), input.submeshes.size());
+  const std::vector<std::uint64_t> kept = DracoTriangles(input);
   for (std::size_t i = 0; i < input.submeshes.size(); ++i) {
     EXPECT_EQ(decoded->submeshes[i].material, input.submeshes[i].material);
-    EXPECT_EQ(model::TriangleCount(decoded->submeshes[i], *decoded),
-              model::TriangleCount(input.submeshes[i], input));
+    EXPECT_EQ(model::TriangleCount(decoded->submeshes[i], *decoded), kept[i]);
   }
   ASSERT_TRUE(decoded->submesh_names.has_value());
   EXPECT_EQ(decoded->submesh_names->size(), input.submeshes.size());

@@ -436,6 +436,26 @@ Result<model::SubMesh> FromDracoMesh(const draco::Mesh& mesh, VOrigin v_origin, 
   return sm;
 }
 
+std::uint64_t PrepareForEncoding(draco::Mesh& mesh) {
+  mesh.DeduplicateAttributeValues();
+  mesh.DeduplicatePointIds();
+  const draco::PointAttribute* position = mesh.GetNamedAttribute(GeometryAttribute::POSITION);
+  std::uint64_t degenerate = 0;
+  for (draco::FaceIndex f(0); f < mesh.num_faces(); ++f) {
+    const draco::Mesh::Face& face = mesh.face(f);
+    const auto a = position->mapped_index(face[0]), b = position->mapped_index(face[1]),
+               c = position->mapped_index(face[2]);
+    if (a == b || b == c || a == c) ++degenerate;
+  }
+  return degenerate;
+}
+
+std::string DegenerateMessage(std::uint64_t faces) {
+  return std::to_string(faces) +
+         " zero-area triangle(s) with two corners at one position are not in the Draco data "
+         "(its encoder drops them); a plain .glb (--no-draco) keeps them";
+}
+
 void AddSubmeshName(model::Asset& asset, std::uint16_t index, std::string name) {
   if (!asset.submesh_names) asset.submesh_names.emplace();
   asset.submesh_names->push_back({index, std::move(name)});

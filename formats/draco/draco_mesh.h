@@ -64,6 +64,12 @@ Result<std::vector<SubmeshMesh>> ToDracoMeshes(const model::Asset& asset, VOrigi
 Result<model::SubMesh> FromDracoMesh(const draco::Mesh& mesh, VOrigin v, const double* transform,
                                      std::string material);
 
+// Merges equal attribute values and equal points (lossless): Draco builds connectivity on
+// position values, so seams with distinct UVs or normals would otherwise cut the mesh apart.
+// Returns the faces with two corners at one position, which Draco's encoder then drops.
+std::uint64_t PrepareForEncoding(draco::Mesh& mesh);
+std::string DegenerateMessage(std::uint64_t faces);
+
 // Appends a submesh name entry to `asset` (creating the name table).
 void AddSubmeshName(model::Asset& asset, std::uint16_t index, std::string name);
 // Bounds of every geometry's positions, as Ogre stores them (min, max, radius).

@@ -175,6 +175,8 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
                       " needs more than 30 quantization bits for this model's extent");
   const float range = static_cast<float>(spacing * (std::ldexp(1.0, bits) - 1));
 
+  if (const std::uint64_t degenerate = draco_io::PrepareForEncoding(mesh))
+    diag.Warn("degenerate_triangles", draco_io::DegenerateMessage(degenerate));
   draco::Encoder encoder;
   const int speed = 10 - std::clamp(options.compression_level, 0, 10);
   encoder.SetSpeedOptions(speed, speed);

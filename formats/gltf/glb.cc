@@ -1,5 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// .glb through Draco's Scene, GltfEncoder and GltfDecoder (the glTF side of libdraco).
+// .glb through Draco's Scene and GltfEncoder (the glTF document, materials, nodes, plain
+// accessors) and GltfDecoder (reading). The Draco bitstreams of compressed primitives are
+// encoded here with draco::ExpertEncoder on one explicit grid for the whole scene: Draco
+// 1.5.5's glTF encoder quantizes each mesh in its own box and has no grid mode ("Grid
+// quantization not implemented yet"), which would open cracks between submeshes.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -7,6 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "draco/compression/decode.h"
+#include "draco/compression/expert_encode.h"
 #include "draco/io/gltf_decoder.h"
 #include "draco/io/gltf_encoder.h"
 #include "draco/material/material.h"
@@ -17,6 +24,8 @@
 
 namespace meshpress::formats::gltf {
 namespace {
+
+using Json = nlohmann::ordered_json;
 
 // The scene's quantization grid: origin on a multiple of the spacing, 2^bits - 1 cells.
 struct Grid {
@@ -59,26 +68,6 @@ Result<Grid> SceneGrid(const std::vector<draco_io::SubmeshMesh>& parts, double s
     g.hi[k] = static_cast<float>(origin[k] + range);
   }
   return g;
-}
-
-// Appends the grid box corners as two points that no face uses.
-void AddAnchors(draco::Mesh& mesh, const Grid& grid) {
-  const std::uint32_t n = mesh.num_points();
-  mesh.set_num_points(n + 2);
-  for (int i = 0; i < mesh.num_attributes(); ++i) {
-    draco::PointAttribute* a = mesh.attribute(i);
-    std::vector<std::uint8_t> copy(a->buffer()->data(),
-                                   a->buffer()->data() + a->buffer()->data_size());
-    const std::size_t stride = static_cast<std::size_t>(a->byte_stride());
-    a->Reset(n + 2);
-    std::memcpy(a->buffer()->data(), copy.data(), std::min(copy.size(), stride * n));
-    for (std::uint32_t k = 0; k < 2; ++k) {
-      if (a->attribute_type() == draco::GeometryAttribute::POSITION)
-        a->SetAttributeValue(draco::AttributeValueIndex(n + k), k == 0 ? grid.lo : grid.hi);
-      else  // any value: the point is dropped; repeat the first vertex's
-        a->SetAttributeValue(draco::AttributeValueIndex(n + k), copy.data());
-    }
-  }
 }
 
 // The GLB's JSON chunk and binary chunk.
@@ -130,87 +119,185 @@ std::vector<std::uint8_t> JoinGlb(std::string json, std::span<const std::uint8_t
   return out;
 }
 
-// Names us as the generator (Draco's encoder says "draco_decoder") and, for Draco-compressed
-// primitives, sets each POSITION accessor's min/max to what decoding gives (the encoder
-// counted the anchor points in).
-//
-// Uncompressed, the TEXCOORD_n data is replaced by the exact values: the encoder writes
-// 1 - v of the mesh's values, and float(1 - float(1 - v)) is not always v.
+// The exact texture coordinates of a plain file: the encoder writes 1 - v of the mesh's
+// values, and float(1 - float(1 - v)) is not always v.
 using ExactUvs = std::vector<std::vector<std::vector<float>>>;  // mesh, set, u v per point
-Status FinishJson(std::vector<std::uint8_t>& glb, bool compressed, const ExactUvs& exact_uvs) {
-  std::optional<GlbChunks> chunks = SplitGlb(glb);
-  if (!chunks) return Status(ErrorCode::kUnsupported, "the Draco glTF encoder wrote no GLB");
-  nlohmann::ordered_json doc = nlohmann::ordered_json::parse(chunks->json, nullptr, false);
-  if (doc.is_discarded() || !doc.contains("meshes"))
-    return Status(ErrorCode::kUnsupported, "the Draco glTF encoder wrote unexpected JSON");
-  doc["asset"]["generator"] = "meshpress " MESHPRESS_VERSION_STRING;
-  if (compressed) {
-    draco::DecoderBuffer buffer;
-    buffer.Init(reinterpret_cast<const char*>(glb.data()), glb.size());
-    draco::GltfDecoder decoder;
-    auto decoded = decoder.DecodeFromBufferToScene(&buffer);
-    if (!decoded.ok())
-      return Status(ErrorCode::kUnsupported,
-                    "our .glb does not decode: " + decoded.status().error_msg_string());
-    const draco::Scene& scene = *decoded.value();
-    // The decoder turns the glTF meshes' primitives, in order, into the scene's meshes.
-    int next = 0;
-    for (auto& mesh : doc["meshes"])
-      for (auto& prim : mesh["primitives"]) {
-        if (next >= scene.NumMeshes())
-          return Status(ErrorCode::kUnsupported, "decoded scene has fewer meshes than the .glb");
-        const draco::Mesh& m = scene.GetMesh(draco::MeshIndex(next++));
-        const draco::PointAttribute* pos = m.GetNamedAttribute(draco::GeometryAttribute::POSITION);
-        float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-        for (std::uint32_t i = 0; i < m.num_points(); ++i) {
-          float x[3];
-          pos->GetMappedValue(draco::PointIndex(i), x);
-          for (int k = 0; k < 3; ++k) {
-            lo[k] = std::min(lo[k], x[k]);
-            hi[k] = std::max(hi[k], x[k]);
-          }
-        }
-        auto& accessor = doc["accessors"][prim["attributes"]["POSITION"].get<std::size_t>()];
-        accessor["min"] = {lo[0], lo[1], lo[2]};
-        accessor["max"] = {hi[0], hi[1], hi[2]};
-      }
-  }
-  std::vector<std::uint8_t> bin(chunks->bin.begin(), chunks->bin.end());
-  if (!compressed) {
-    // Buffer view targets (the encoder leaves them out; validators hint at it).
-    for (auto& mesh : doc["meshes"])
-      for (auto& prim : mesh["primitives"]) {
-        auto target = [&](std::size_t accessor, int value) {
-          auto& a = doc["accessors"][accessor];
-          if (a.contains("bufferView"))
-            doc["bufferViews"][a["bufferView"].get<std::size_t>()]["target"] = value;
-        };
-        if (prim.contains("indices")) target(prim["indices"].get<std::size_t>(), 34963);
-        for (auto& [name, accessor] : prim["attributes"].items())
-          target(accessor.get<std::size_t>(), 34962);
-      }
-    std::size_t mesh_index = 0;
-    for (auto& mesh : doc["meshes"]) {
-      if (mesh_index >= exact_uvs.size()) break;
-      const auto& sets = exact_uvs[mesh_index++];
-      auto& attributes = mesh["primitives"][0]["attributes"];
-      for (std::size_t set = 0; set < sets.size(); ++set) {
-        const std::string key = "TEXCOORD_" + std::to_string(set);
-        if (!attributes.contains(key)) continue;
-        const auto& accessor = doc["accessors"][attributes[key].get<std::size_t>()];
-        const auto& view = doc["bufferViews"][accessor["bufferView"].get<std::size_t>()];
-        const std::size_t offset =
-            view.value("byteOffset", std::size_t{0}) + accessor.value("byteOffset", std::size_t{0});
-        const std::size_t stride = view.value("byteStride", std::size_t{8});
-        const std::size_t count = accessor["count"].get<std::size_t>();
-        if (count * 2 != sets[set].size() || offset + (count - 1) * stride + 8 > bin.size())
-          return Status(ErrorCode::kUnsupported, "unexpected TEXCOORD layout from the encoder");
-        for (std::size_t i = 0; i < count; ++i)
-          std::memcpy(bin.data() + offset + i * stride, sets[set].data() + 2 * i, 8);
-      }
+
+void FixTexcoords(Json& doc, std::vector<std::uint8_t>& bin, const ExactUvs& exact_uvs) {
+  std::size_t mesh_index = 0;
+  for (auto& mesh : doc["meshes"]) {
+    if (mesh_index >= exact_uvs.size()) break;
+    const auto& sets = exact_uvs[mesh_index++];
+    auto& attributes = mesh["primitives"][0]["attributes"];
+    for (std::size_t set = 0; set < sets.size(); ++set) {
+      const std::string key = "TEXCOORD_" + std::to_string(set);
+      if (!attributes.contains(key)) continue;
+      const auto& accessor = doc["accessors"][attributes[key].get<std::size_t>()];
+      const auto& view = doc["bufferViews"][accessor["bufferView"].get<std::size_t>()];
+      const std::size_t offset =
+          view.value("byteOffset", std::size_t{0}) + accessor.value("byteOffset", std::size_t{0});
+      const std::size_t stride = view.value("byteStride", std::size_t{8});
+      const std::size_t count = accessor["count"].get<std::size_t>();
+      if (count * 2 != sets[set].size() || offset + (count - 1) * stride + 8 > bin.size())
+        continue;  // not the layout we know: leave the encoder's values
+      for (std::size_t i = 0; i < count; ++i)
+        std::memcpy(bin.data() + offset + i * stride, sets[set].data() + 2 * i, 8);
     }
   }
-  glb = JoinGlb(doc.dump(), bin);
+}
+
+// Buffer view targets (the encoder leaves them out; validators hint at it).
+void SetTargets(Json& doc) {
+  for (auto& mesh : doc["meshes"])
+    for (auto& prim : mesh["primitives"]) {
+      auto target = [&](std::size_t accessor, int value) {
+        auto& a = doc["accessors"][accessor];
+        if (a.contains("bufferView"))
+          doc["bufferViews"][a["bufferView"].get<std::size_t>()]["target"] = value;
+      };
+      if (prim.contains("indices")) target(prim["indices"].get<std::size_t>(), 34963);
+      for (auto& [name, accessor] : prim["attributes"].items())
+        target(accessor.get<std::size_t>(), 34962);
+    }
+}
+
+// One primitive's Draco bitstream and what the accessors must say about it.
+struct Compressed {
+  std::vector<std::uint8_t> bytes;
+  std::uint32_t points = 0, faces = 0;
+  std::uint32_t degenerate = 0;  // faces with a vertex twice, which Draco does not encode
+  float lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};  // of the decoded positions
+  std::map<std::string, int> attribute_ids;    // glTF attribute name -> Draco unique id
+};
+
+Result<Compressed> Compress(draco::Mesh& mesh, const Grid& grid, int level) {
+  Compressed c;
+  int texcoord = 0;
+  for (int i = 0; i < mesh.num_attributes(); ++i) {
+    draco::PointAttribute* a = mesh.attribute(i);
+    const int id = static_cast<int>(a->unique_id());
+    switch (a->attribute_type()) {
+      case draco::GeometryAttribute::POSITION:
+        c.attribute_ids["POSITION"] = id;
+        break;
+      case draco::GeometryAttribute::NORMAL:
+        c.attribute_ids["NORMAL"] = id;
+        break;
+      case draco::GeometryAttribute::COLOR:
+        c.attribute_ids["COLOR_0"] = id;
+        break;
+      case draco::GeometryAttribute::TEX_COORD:
+        c.attribute_ids["TEXCOORD_" + std::to_string(texcoord++)] = id;
+        break;
+      case draco::GeometryAttribute::TANGENT:
+        // The bitstream has no tangent type: KHR_draco_mesh_compression maps it by id.
+        c.attribute_ids["TANGENT"] = id;
+        a->set_attribute_type(draco::GeometryAttribute::GENERIC);
+        break;
+      default:
+        break;
+    }
+  }
+  c.degenerate = static_cast<std::uint32_t>(draco_io::PrepareForEncoding(mesh));
+  draco::ExpertEncoder encoder(mesh);
+  const int speed = 10 - std::clamp(level, 0, 10);
+  encoder.SetSpeedOptions(speed, speed);
+  encoder.SetTrackEncodedProperties(true);
+  const float range = grid.hi[0] - grid.lo[0];
+  for (int i = 0; i < mesh.num_attributes(); ++i) {
+    const draco::PointAttribute* a = mesh.attribute(i);
+    switch (a->attribute_type()) {
+      case draco::GeometryAttribute::POSITION:
+        encoder.SetAttributeExplicitQuantization(i, grid.bits, 3, grid.lo, range);
+        break;
+      case draco::GeometryAttribute::NORMAL:
+        encoder.SetAttributeQuantization(i, 8);
+        break;
+      case draco::GeometryAttribute::TEX_COORD:
+        encoder.SetAttributeQuantization(i, 12);
+        break;
+      default:  // colours as floats, tangents
+        if (a->data_type() == draco::DT_FLOAT32) encoder.SetAttributeQuantization(i, 8);
+    }
+  }
+  draco::EncoderBuffer buffer;
+  draco::Status st = encoder.EncodeToBuffer(&buffer);
+  if (!st.ok()) return Status(ErrorCode::kUnsupported, "Draco encoder: " + st.error_msg_string());
+  c.bytes.assign(buffer.data(), buffer.data() + buffer.size());
+  c.points = static_cast<std::uint32_t>(encoder.num_encoded_points());
+  c.faces = static_cast<std::uint32_t>(encoder.num_encoded_faces());
+  // The decoded bounds, for POSITION's min/max.
+  draco::DecoderBuffer in;
+  in.Init(buffer.data(), buffer.size());
+  auto decoded = draco::Decoder().DecodeMeshFromBuffer(&in);
+  if (!decoded.ok())
+    return Status(ErrorCode::kUnsupported,
+                  "our Draco bitstream does not decode: " + decoded.status().error_msg_string());
+  const draco::PointAttribute* pos =
+      decoded.value()->GetNamedAttribute(draco::GeometryAttribute::POSITION);
+  std::fill(c.lo, c.lo + 3, INFINITY);
+  std::fill(c.hi, c.hi + 3, -INFINITY);
+  for (std::uint32_t i = 0; i < decoded.value()->num_points(); ++i) {
+    float x[3];
+    pos->GetMappedValue(draco::PointIndex(i), x);
+    for (int k = 0; k < 3; ++k) {
+      c.lo[k] = std::min(c.lo[k], x[k]);
+      c.hi[k] = std::max(c.hi[k], x[k]);
+    }
+  }
+  return c;
+}
+
+// Turns the encoder's plain document into one whose primitives are the given bitstreams:
+// accessors lose their data (count and type stay, as KHR_draco_mesh_compression wants),
+// the binary chunk holds only the bitstreams.
+Status UseCompressed(Json& doc, std::vector<std::uint8_t>& bin,
+                     const std::vector<Compressed>& parts) {
+  std::vector<std::uint8_t> out;
+  Json views = Json::array();
+  std::size_t next = 0;
+  for (auto& mesh : doc["meshes"])
+    for (auto& prim : mesh["primitives"]) {
+      if (next >= parts.size())
+        return Status(ErrorCode::kUnsupported, "more glTF primitives than Draco meshes");
+      const Compressed& c = parts[next++];
+      views.push_back({{"buffer", 0}, {"byteOffset", out.size()}, {"byteLength", c.bytes.size()}});
+      out.insert(out.end(), c.bytes.begin(), c.bytes.end());
+      out.resize((out.size() + 3) / 4 * 4, 0);
+      Json ext_attributes = Json::object();
+      for (auto& [name, accessor] : prim["attributes"].items()) {
+        auto id = c.attribute_ids.find(name);
+        if (id == c.attribute_ids.end())
+          return Status(ErrorCode::kUnsupported, "glTF attribute " + name + " has no Draco twin");
+        ext_attributes[name] = id->second;
+        Json& a = doc["accessors"][accessor.get<std::size_t>()];
+        a.erase("bufferView");
+        a.erase("byteOffset");
+        a["count"] = c.points;
+        if (name == "POSITION") {
+          a["min"] = {c.lo[0], c.lo[1], c.lo[2]};
+          a["max"] = {c.hi[0], c.hi[1], c.hi[2]};
+        }
+      }
+      if (prim.contains("indices")) {
+        Json& a = doc["accessors"][prim["indices"].get<std::size_t>()];
+        a.erase("bufferView");
+        a.erase("byteOffset");
+        a["count"] = std::uint64_t{c.faces} * 3;
+        a["componentType"] = c.points <= 0xFF ? 5121 : c.points <= 0xFFFF ? 5123 : 5125;
+      }
+      prim["extensions"]["KHR_draco_mesh_compression"] = {{"bufferView", views.size() - 1},
+                                                          {"attributes", ext_attributes}};
+    }
+  doc["bufferViews"] = views;
+  doc["buffers"] = Json::array({{{"byteLength", out.size()}}});
+  for (const char* key : {"extensionsUsed", "extensionsRequired"}) {
+    Json list = doc.value(key, Json::array());
+    if (std::find(list.begin(), list.end(), "KHR_draco_mesh_compression") == list.end())
+      list.push_back("KHR_draco_mesh_compression");
+    doc[key] = list;
+  }
+  bin = std::move(out);
   return Status();
 }
 
@@ -230,25 +317,26 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
                    draco_io::ToDracoMeshes(asset, draco_io::VOrigin::kFlipped, ".glb", diag));
   if (parts.empty()) return Status(ErrorCode::kUnsupported, "no triangles to write to .glb");
 
-  // One position grid for the whole scene. Draco 1.5.5's glTF encoder has no grid mode
-  // ("Grid quantization not implemented yet"): it quantizes each mesh within its own box. So
-  // every mesh gets the same two extra points, the corners of the scene's grid box, which no
-  // face uses: they fix each mesh's quantization box (hence one grid), and the encoder drops
-  // them as isolated points. The accessors' min/max are then corrected from the decoded file.
-  Grid grid;
+  // Compressed: each primitive's bitstream on the scene's grid, from meshes as glTF has them
+  // (no flip; the warnings were given above).
+  std::vector<Compressed> compressed;
   if (options.compress) {
+    Diagnostics again;
+    ASSIGN_OR_RETURN(std::vector<draco_io::SubmeshMesh> raw,
+                     draco_io::ToDracoMeshes(asset, draco_io::VOrigin::kAsIs, ".glb", again));
     const double max_error =
         options.max_error > 0 ? options.max_error : draco_io::DefaultMaxError(asset);
     ASSIGN_OR_RETURN(
-        grid, SceneGrid(parts, draco_io::GridSpacing(max_error > 0 ? max_error : 1e-6), max_error));
+        Grid grid,
+        SceneGrid(raw, draco_io::GridSpacing(max_error > 0 ? max_error : 1e-6), max_error));
+    std::uint64_t degenerate = 0;
+    for (draco_io::SubmeshMesh& part : raw) {
+      ASSIGN_OR_RETURN(Compressed c, Compress(*part.mesh, grid, options.compression_level));
+      degenerate += c.degenerate;
+      compressed.push_back(std::move(c));
+    }
+    if (degenerate) diag.Warn("degenerate_triangles", draco_io::DegenerateMessage(degenerate));
   }
-  draco::DracoCompressionOptions compression;
-  compression.compression_level = std::clamp(options.compression_level, 0, 10);
-  compression.quantization_position.SetQuantizationBits(grid.bits);
-  compression.quantization_bits_normal = 8;
-  compression.quantization_bits_tex_coord = 12;
-  compression.quantization_bits_color = 8;
-  compression.quantization_bits_tangent = 8;
 
   std::map<std::string, const model::Material*> defined;
   for (const model::Material& m : asset.materials) defined.emplace(m.name, &m);
@@ -257,18 +345,16 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
   std::map<std::string, int> material_index;
   ExactUvs exact_uvs;
   for (draco_io::SubmeshMesh& part : parts) {
-    if (!options.compress) {  // the exact values, un-flipped
-      auto& sets = exact_uvs.emplace_back();
-      for (int t = 0; t < part.mesh->NumNamedAttributes(draco::GeometryAttribute::TEX_COORD); ++t) {
-        const draco::PointAttribute* a =
-            part.mesh->GetNamedAttribute(draco::GeometryAttribute::TEX_COORD, t);
-        auto& values = sets.emplace_back();
-        for (std::uint32_t i = 0; i < part.mesh->num_points(); ++i) {
-          float uv[2];
-          a->GetMappedValue(draco::PointIndex(i), uv);
-          values.push_back(uv[0]);
-          values.push_back(part.exact_v.empty() ? uv[1] : part.exact_v[t][i]);
-        }
+    auto& sets = exact_uvs.emplace_back();  // the exact values, un-flipped
+    for (int t = 0; t < part.mesh->NumNamedAttributes(draco::GeometryAttribute::TEX_COORD); ++t) {
+      const draco::PointAttribute* a =
+          part.mesh->GetNamedAttribute(draco::GeometryAttribute::TEX_COORD, t);
+      auto& values = sets.emplace_back();
+      for (std::uint32_t i = 0; i < part.mesh->num_points(); ++i) {
+        float uv[2];
+        a->GetMappedValue(draco::PointIndex(i), uv);
+        values.push_back(uv[0]);
+        values.push_back(part.exact_v.empty() ? uv[1] : part.exact_v[t][i]);
       }
     }
     auto [it, added] =
@@ -284,11 +370,7 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
         m->SetColorFactor(draco::Vector4f(c[0], c[1], c[2], 1.0f));
       }
     }
-    part.mesh->SetCompressionEnabled(options.compress);
-    if (options.compress) {
-      AddAnchors(*part.mesh, grid);
-      part.mesh->SetCompressionOptions(compression);
-    }
+    part.mesh->SetCompressionEnabled(false);
     const draco::MeshIndex mi = scene.AddMesh(std::move(part.mesh));
     const draco::MeshGroupIndex gi = scene.AddMeshGroup();
     draco::MeshGroup* group = scene.GetMeshGroup(gi);
@@ -305,9 +387,22 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
   draco::Status st = encoder.EncodeToBuffer(scene, &buffer);
   if (!st.ok())
     return Status(ErrorCode::kUnsupported, "Draco glTF encoder: " + st.error_msg_string());
-  std::vector<std::uint8_t> glb(buffer.data(), buffer.data() + buffer.size());
-  RETURN_IF_ERROR(FinishJson(glb, options.compress, exact_uvs));
-  return glb;
+  const std::span<const std::uint8_t> plain(reinterpret_cast<const std::uint8_t*>(buffer.data()),
+                                            buffer.size());
+  std::optional<GlbChunks> chunks = SplitGlb(plain);
+  if (!chunks) return Status(ErrorCode::kUnsupported, "the Draco glTF encoder wrote no GLB");
+  Json doc = Json::parse(chunks->json, nullptr, false);
+  if (doc.is_discarded() || !doc.contains("meshes"))
+    return Status(ErrorCode::kUnsupported, "the Draco glTF encoder wrote unexpected JSON");
+  doc["asset"]["generator"] = "meshpress " MESHPRESS_VERSION_STRING;  // not "draco_decoder"
+  std::vector<std::uint8_t> bin(chunks->bin.begin(), chunks->bin.end());
+  if (options.compress) {
+    RETURN_IF_ERROR(UseCompressed(doc, bin, compressed));
+  } else {
+    FixTexcoords(doc, bin, exact_uvs);
+    SetTargets(doc);
+  }
+  return JoinGlb(doc.dump(), bin);
 }
 
 Result<model::Asset> Read(std::span<const std::uint8_t> bytes, Diagnostics& diag) {
