@@ -23,7 +23,7 @@ packages=(
   chromium nodejs
 )
 if [[ "${1:-}" == "--bench" ]]; then
-  packages+=(hyperfine time libmeshoptimizer-dev blender gltfpack)
+  packages+=(hyperfine time libmeshoptimizer-dev blender gltfpack jq)
 fi
 
 export DEBIAN_FRONTEND=noninteractive
