@@ -446,7 +446,7 @@ TEST(DracoGlb, AttributesWithinQuantizationAndNamesKept) {
     for (const auto& t : s.triangles)
       if (t.submesh == i)
         for (const auto& q : t.p) lo = std::min(lo, q[0]);
-    EXPECT_EQ(acc["min"][0].get<double>(), lo);
+    EXPECT_EQ(static_cast<float>(acc["min"][0].get<double>()), static_cast<float>(lo));  // as float
   }
 }
 

@@ -5,7 +5,9 @@
 // 1.5.5's glTF encoder quantizes each mesh in its own box and has no grid mode ("Grid
 // quantization not implemented yet"), which would open cracks between submeshes.
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <map>
@@ -146,6 +148,34 @@ void FixTexcoords(Json& doc, std::vector<std::uint8_t>& bin, const ExactUvs& exa
   }
 }
 
+// The shortest decimal that reads back as `f` (a double nlohmann prints short).
+double ShortFloat(float f) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, f);
+  return std::strtod(std::string(buf, r.ptr).c_str(), nullptr);
+}
+
+// Leaves out what glTF defaults anyway (primitive mode 4, white base colour, black emission,
+// opaque) and writes accessor bounds as their shortest float text.
+void Trim(Json& doc) {
+  for (auto& mesh : doc["meshes"])
+    for (auto& prim : mesh["primitives"])
+      if (prim.value("mode", 4) == 4) prim.erase("mode");
+  for (auto& m : doc["materials"]) {
+    if (m.contains("pbrMetallicRoughness") &&
+        m["pbrMetallicRoughness"].value("baseColorFactor", Json::array({1, 1, 1, 1})) ==
+            Json::array({1, 1, 1, 1}))
+      m["pbrMetallicRoughness"].erase("baseColorFactor");
+    if (m.value("emissiveFactor", Json::array({0, 0, 0})) == Json::array({0, 0, 0}))
+      m.erase("emissiveFactor");
+    if (m.value("alphaMode", std::string("OPAQUE")) == "OPAQUE") m.erase("alphaMode");
+  }
+  for (auto& a : doc["accessors"])
+    for (const char* key : {"min", "max"})
+      if (a.contains(key) && a.value("componentType", 0) == 5126)
+        for (auto& v : a[key]) v = ShortFloat(v.get<float>());
+}
+
 // Buffer view targets (the encoder leaves them out; validators hint at it).
 void SetTargets(Json& doc) {
   for (auto& mesh : doc["meshes"])
@@ -223,9 +253,18 @@ Result<Compressed> Compress(draco::Mesh& mesh, const Grid& grid, int level) {
   draco::EncoderBuffer buffer;
   draco::Status st = encoder.EncodeToBuffer(&buffer);
   if (!st.ok()) return Status(ErrorCode::kUnsupported, "Draco encoder: " + st.error_msg_string());
-  c.bytes.assign(buffer.data(), buffer.data() + buffer.size());
   c.points = static_cast<std::uint32_t>(encoder.num_encoded_points());
   c.faces = static_cast<std::uint32_t>(encoder.num_encoded_faces());
+  // Draco's slowest setting is not always its smallest (its connectivity coders differ by
+  // mesh): at the top level, also try level 7 and keep the smaller bitstream.
+  if (level >= 10) {
+    encoder.SetSpeedOptions(3, 3);
+    draco::EncoderBuffer other;
+    if (encoder.EncodeToBuffer(&other).ok() && other.size() < buffer.size() &&
+        encoder.num_encoded_points() == c.points && encoder.num_encoded_faces() == c.faces)
+      buffer = std::move(other);
+  }
+  c.bytes.assign(buffer.data(), buffer.data() + buffer.size());
   // The decoded bounds, for POSITION's min/max.
   draco::DecoderBuffer in;
   in.Init(buffer.data(), buffer.size());
@@ -402,6 +441,7 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
     FixTexcoords(doc, bin, exact_uvs);
     SetTargets(doc);
   }
+  Trim(doc);
   return JoinGlb(doc.dump(), bin);
 }
 
