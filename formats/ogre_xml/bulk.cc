@@ -28,7 +28,9 @@ std::size_t CountNewlines(const char* p, const char* end) {
     std::memcpy(&w, p, 8);
     const std::uint64_t x = w ^ 0x0A0A0A0A0A0A0A0Aull;  // '\n' bytes become zero
     const std::uint64_t t = ((x & 0x7F7F7F7F7F7F7F7Full) + 0x7F7F7F7F7F7F7F7Full) | x;
-    n += static_cast<std::size_t>(std::popcount(~t & 0x8080808080808080ull));
+    // One bit per newline byte; summed by a multiply (no popcount instruction assumed).
+    n += static_cast<std::size_t>((((~t & 0x8080808080808080ull) >> 7) * 0x0101010101010101ull) >>
+                                  56);
   }
   for (; p < end; ++p) n += *p == '\n';
   return n;
@@ -110,24 +112,30 @@ bool ReadTag(Scanner& sc, Tag& tag) {
 }
 
 // The first "<name" at or after `from` (before `to`) followed by a character that ends a tag
-// name, or npos. Horspool's search with a byte table: these needles start with the
-// document's most common byte, on which memchr-based searches crawl.
+// name, or npos. memchr for the needle's rarest byte in the text ahead ("</faces" has an 's'
+// that <face> elements lack), then compare: the needle starts with the document's most
+// common byte, on which a plain search crawls.
 std::size_t FindTagStart(std::string_view s, std::string_view open, std::size_t from,
                          std::size_t to) {
   const std::size_t m = open.size();
-  std::array<std::size_t, 256> shift;
-  shift.fill(m);
-  for (std::size_t i = 0; i + 1 < m; ++i) shift[static_cast<unsigned char>(open[i])] = m - 1 - i;
+  if (to > s.size() || from + m > to) return std::string_view::npos;
+  std::array<std::size_t, 256> seen{};
+  const std::size_t sample_end = std::min(to, from + 4096);
+  for (std::size_t i = from; i < sample_end; ++i) ++seen[static_cast<unsigned char>(s[i])];
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < m; ++i)
+    if (seen[static_cast<unsigned char>(open[i])] <= seen[static_cast<unsigned char>(open[k])])
+      k = i;
   const char* const base = s.data();
-  const unsigned char last = static_cast<unsigned char>(open[m - 1]);
   for (std::size_t at = from; at + m <= to;) {
-    const unsigned char c = static_cast<unsigned char>(base[at + m - 1]);
-    if (c == last && std::memcmp(base + at, open.data(), m - 1) == 0) {
-      if (at + m < s.size() && !NameChar(base[at + m])) return at;
-      at += 1;
-    } else {
-      at += shift[c];
-    }
+    const void* hit = std::memchr(base + at + k, open[k], to - at - k);
+    if (hit == nullptr) return std::string_view::npos;
+    const std::size_t start = static_cast<std::size_t>(static_cast<const char*>(hit) - base) - k;
+    if (start + m > to) return std::string_view::npos;
+    if (std::memcmp(base + start, open.data(), m) == 0 &&
+        (start + m >= s.size() || !NameChar(base[start + m])))
+      return start;
+    at = start + 1;
   }
   return std::string_view::npos;
 }
