@@ -311,6 +311,11 @@ TEST(XmlErrors, WrongInputGivesTheLine) {
        Replace(good, R"(<texcoord u="1" v="1"/>)", R"(<texcoord u="1"/>)"),
        LineOf(good, R"(<texcoord u="1" v="1"/>)")},
       {"not a mesh", "<?xml version=\"1.0\"?>\n<skeleton/>\n", 2},
+      // NUL bytes between vertices (found by fuzz_ogre_xml: tinyxml2 alone stops at them).
+      {"NUL bytes",
+       Replace(good, "<vertex><position x=\"1\" y=\"0\"",
+               std::string(5, '\0') + "<vertex><position x=\"1\" y=\"0\""),
+       LineOf(good, "<vertex><position x=\"1\" y=\"0\"")},
       {"empty document", "", 0},
   };
   // Whole-document parsing, and the batched parsing of big documents forced onto this small

@@ -295,6 +295,13 @@ Status XmlReader::ForEachChild(const XMLElement* container, const char* child,
 
 Result<model::Asset> XmlReader::Run() {
   if (bytes_.empty()) return InvalidInput("empty file: not an Ogre XML mesh", "line 1");
+  // XML allows no NUL character; tinyxml2 would stop reading at one as if the file ended.
+  if (const void* nul = std::memchr(bytes_.data(), 0, bytes_.size())) {
+    const auto* at = static_cast<const std::uint8_t*>(nul);
+    const std::size_t line = 1 + static_cast<std::size_t>(std::count(bytes_.data(), at, '\n'));
+    return InvalidInput("a NUL byte, which XML does not allow (a UTF-16 or binary file?)",
+                        "line " + std::to_string(line));
+  }
   if (options_.bulk) bulk_ = SplitBulk(bytes_, options_.bulk_min_bytes, options_.bulk_batch_bytes);
   const char* text = bulk_ ? bulk_->skeleton.data() : reinterpret_cast<const char*>(bytes_.data());
   const std::size_t size = bulk_ ? bulk_->skeleton.size() : bytes_.size();
