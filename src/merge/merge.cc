@@ -15,7 +15,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <unordered_map>
+#include <span>
 #include <unordered_set>
 
 #include "base/json.h"
@@ -47,15 +47,15 @@ struct BoundaryInfo {
   std::uint32_t from = 0, to = 0;  // last in-neighbour / out-neighbour
 };
 
+// Per region: its distinct positions (sorted), the vertex at each and the boundary edges'
+// ends there, as ranges of the optimizer's pools (no container per region).
 struct RegionWork {
   std::uint32_t submesh = 0, region = 0;
   const std::vector<std::uint32_t>* records = nullptr;
   int axis = 2;
-  int sign = 1;  // orientation of the region's triangles in the projection
-  std::unordered_map<std::uint32_t, std::uint32_t> vertex_at;  // position -> vertex
-  std::vector<std::uint32_t> positions;                        // distinct, sorted
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary;
-  std::unordered_map<std::uint32_t, BoundaryInfo> boundary_info;
+  int sign = 1;                      // orientation of the region's triangles in the projection
+  std::size_t first = 0, count = 0;  // positions in the pools
+  std::size_t first_boundary = 0, boundary_count = 0;  // directed boundary edges
   std::int64_t chi = 0;
   double deviation = 0;
   bool failed = false;
@@ -86,6 +86,18 @@ class Optimizer {
     w.failed = true;
     w.reason = std::move(reason);
   }
+  std::span<const std::uint32_t> Positions(const RegionWork& w) const {
+    return {positions_.data() + w.first, w.count};
+  }
+  std::span<const std::pair<std::uint32_t, std::uint32_t>> Boundary(const RegionWork& w) const {
+    return {boundary_.data() + w.first_boundary, w.boundary_count};
+  }
+  // Index of position `p` of region `w` in the pools (p must be one of its positions).
+  std::size_t At(const RegionWork& w, std::uint32_t p) const {
+    auto span = Positions(w);
+    return w.first +
+           static_cast<std::size_t>(std::lower_bound(span.begin(), span.end(), p) - span.begin());
+  }
 
   model::Asset& asset_;
   MergeOptions options_;
@@ -94,6 +106,14 @@ class Optimizer {
   std::vector<RegionWork> work_;
   std::vector<std::uint32_t> incident_total_, incident_active_;
   std::vector<std::uint8_t> blocked_, removable_;
+  // Pools of every region's positions, vertices, boundary ends and boundary edges.
+  std::vector<std::uint32_t> positions_, vertices_;
+  std::vector<BoundaryInfo> info_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary_;
+  // Scratch reused from region to region.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> corners_;
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::array<double, 4>> values_;
   MergeReport report_;
 };
 
@@ -134,37 +154,52 @@ void Optimizer::Prepare(RegionWork& w) {
     }
   }
   if (w.sign == 0) return Fail(w, "degenerate seed triangle");
-  std::unordered_set<std::uint64_t> edges;
-  edges.reserve(3 * w.records->size());
-  w.vertex_at.reserve(3 * w.records->size());
+  corners_.clear();
+  keys_.clear();
+  w.first_boundary = boundary_.size();
   for (std::uint32_t r : *w.records) {
     const TriangleRecord& t = set.records[r];
     if (Orient2D(Project(P[t.position[0]], w.axis), Project(P[t.position[1]], w.axis),
                  Project(P[t.position[2]], w.axis)) != w.sign)
       return Fail(w, "a triangle is folded or degenerate in the region's projection");
     for (std::uint32_t k = 0; k < 3; ++k) {
-      auto [it, added] = w.vertex_at.emplace(t.position[k], t.vertex[k]);
-      if (!added && it->second != t.vertex[k]) {
-        if (g.attributes[it->second] != g.attributes[t.vertex[k]])
-          return Fail(w, "attribute seam inside the region (one position, two attribute sets)");
-        it->second = std::min(it->second, t.vertex[k]);
-      }
+      corners_.push_back({t.position[k], t.vertex[k]});
       std::uint64_t a = t.position[k], b = t.position[(k + 1) % 3];
-      edges.insert(std::min(a, b) << 32 | std::max(a, b));
-      std::int64_t nb = t.neighbour[k];
-      if (nb >= 0 && set.records[static_cast<std::size_t>(nb / 3)].region == t.region) continue;
-      w.boundary.push_back({t.position[k], t.position[(k + 1) % 3]});
-      BoundaryInfo& out = w.boundary_info[t.position[k]];
-      ++out.out_count;
-      out.to = t.position[(k + 1) % 3];
-      BoundaryInfo& in = w.boundary_info[t.position[(k + 1) % 3]];
-      ++in.in_count;
-      in.from = t.position[k];
+      keys_.push_back(std::min(a, b) << 32 | std::max(a, b));
+      if (t.has_neighbour(static_cast<int>(k)) &&
+          set.records[t.neighbour[k] / 3].region == t.region)
+        continue;
+      boundary_.push_back({t.position[k], t.position[(k + 1) % 3]});
     }
   }
-  for (const auto& [p, v] : w.vertex_at) w.positions.push_back(p);
-  std::sort(w.positions.begin(), w.positions.end());
-  w.chi = static_cast<std::int64_t>(w.positions.size()) - static_cast<std::int64_t>(edges.size()) +
+  w.boundary_count = boundary_.size() - w.first_boundary;
+  // One vertex per position: the lowest, and every other one there must have its attributes.
+  std::sort(corners_.begin(), corners_.end());
+  w.first = positions_.size();
+  for (std::size_t i = 0; i < corners_.size();) {
+    std::size_t j = i + 1;
+    for (; j < corners_.size() && corners_[j].first == corners_[i].first; ++j)
+      if (corners_[j].second != corners_[i].second &&
+          g.attributes[corners_[j].second] != g.attributes[corners_[i].second])
+        return Fail(w, "attribute seam inside the region (one position, two attribute sets)");
+    positions_.push_back(corners_[i].first);
+    vertices_.push_back(corners_[i].second);
+    info_.emplace_back();
+    i = j;
+  }
+  w.count = positions_.size() - w.first;
+  for (auto [a, b] : Boundary(w)) {
+    BoundaryInfo& out = info_[At(w, a)];
+    ++out.out_count;
+    out.to = b;
+    BoundaryInfo& in = info_[At(w, b)];
+    ++in.in_count;
+    in.from = a;
+  }
+  std::sort(keys_.begin(), keys_.end());
+  const std::size_t edges =
+      static_cast<std::size_t>(std::unique(keys_.begin(), keys_.end()) - keys_.begin());
+  w.chi = static_cast<std::int64_t>(w.count) - static_cast<std::int64_t>(edges) +
           static_cast<std::int64_t>(w.records->size());
   std::string attribute = CheckAffine(w);
   if (!attribute.empty())
@@ -177,15 +212,16 @@ std::string Optimizer::CheckAffine(RegionWork& w) {
   const model::VertexElement* pos = vd->FindElement(model::kPosition);
   const auto& P = rec_.positions;
   // A well-spread base triangle keeps the barycentric coordinates small.
-  std::uint32_t a = w.positions[0], b = a;
-  for (std::uint32_t p : w.positions) {
+  const std::span<const std::uint32_t> positions = Positions(w);
+  std::uint32_t a = positions[0], b = a;
+  for (std::uint32_t p : positions) {
     Point2 q = Project(P[p], w.axis), qa = Project(P[a], w.axis), qb = Project(P[b], w.axis);
     if (q.x < qa.x || (q.x == qa.x && q.y < qa.y)) a = p;
     if (q.x > qb.x || (q.x == qb.x && q.y > qb.y)) b = p;
   }
   std::uint32_t c = a;
   double best = 0;
-  for (std::uint32_t p : w.positions) {
+  for (std::uint32_t p : positions) {
     double ar =
         std::fabs(Area2(Project(P[a], w.axis), Project(P[b], w.axis), Project(P[p], w.axis)));
     if (ar > best) {
@@ -196,7 +232,7 @@ std::string Optimizer::CheckAffine(RegionWork& w) {
   if (best <= 0) return "POSITION";
   Point2 A = Project(P[a], w.axis), B = Project(P[b], w.axis), C = Project(P[c], w.axis);
   double det = Area2(A, B, C);
-  std::uint32_t va = w.vertex_at[a], vb = w.vertex_at[b], vc = w.vertex_at[c];
+  std::uint32_t va = vertices_[At(w, a)], vb = vertices_[At(w, b)], vc = vertices_[At(w, c)];
   for (const model::VertexElement& e : vd->elements) {
     if (&e == pos) continue;
     int comps = model::TypeInfo(e.type).components;
@@ -204,16 +240,16 @@ std::string Optimizer::CheckAffine(RegionWork& w) {
     std::array<double, 4> fa = model::DecodeElement(e.type, vd->ElementBytes(e, va));
     std::array<double, 4> fb = model::DecodeElement(e.type, vd->ElementBytes(e, vb));
     std::array<double, 4> fc = model::DecodeElement(e.type, vd->ElementBytes(e, vc));
-    std::vector<std::array<double, 4>> values;
-    values.reserve(w.positions.size());
+    std::vector<std::array<double, 4>>& values = values_;
+    values.clear();
     double maxabs = 1;
-    for (std::uint32_t p : w.positions) {
-      values.push_back(model::DecodeElement(e.type, vd->ElementBytes(e, w.vertex_at[p])));
+    for (std::size_t i = 0; i < w.count; ++i) {
+      values.push_back(model::DecodeElement(e.type, vd->ElementBytes(e, vertices_[w.first + i])));
       for (int k = 0; k < comps; ++k) maxabs = std::max(maxabs, std::fabs(values.back()[k]));
     }
     const double tol = 4.0 * std::numeric_limits<float>::epsilon() * maxabs;
-    for (std::size_t i = 0; i < w.positions.size(); ++i) {
-      Point2 q = Project(P[w.positions[i]], w.axis);
+    for (std::size_t i = 0; i < w.count; ++i) {
+      Point2 q = Project(P[positions[i]], w.axis);
       double la = Area2(q, B, C) / det, lb = Area2(A, q, C) / det, lc = Area2(A, B, q) / det;
       for (int k = 0; k < comps; ++k) {
         double f = values[i][k];
@@ -241,7 +277,10 @@ void Optimizer::ComputeRemovable() {
     const TriangleRecordSet& set = rec_.submeshes[w.submesh];
     for (std::uint32_t r : *w.records)
       for (std::uint32_t p : set.records[r].position) ++incident_active_[p];
-    for (const auto& [p, info] : w.boundary_info) {
+    for (std::size_t i = w.first; i < w.first + w.count; ++i) {
+      const BoundaryInfo& info = info_[i];
+      if (info.in_count == 0 && info.out_count == 0) continue;
+      const std::uint32_t p = positions_[i];
       bool through = info.in_count == 1 && info.out_count == 1;
       if (through) {
         Point2 u = Project(P[info.from], w.axis), m = Project(P[p], w.axis),
@@ -260,37 +299,40 @@ void Optimizer::ComputeRemovable() {
 
 std::uint64_t Optimizer::LowerBound(const RegionWork& w, std::uint64_t* signature) const {
   std::uint64_t removed = 0, removed_boundary = 0, sig = 0x12345;
-  for (std::uint32_t p : w.positions)
+  for (std::size_t i = w.first; i < w.first + w.count; ++i) {
+    const std::uint32_t p = positions_[i];
     if (removable_[p]) {
       ++removed;
-      if (w.boundary_info.count(p)) ++removed_boundary;
+      if (info_[i].in_count != 0 || info_[i].out_count != 0) ++removed_boundary;
       sig = (sig ^ p) * 0x100000001B3ull;
     }
+  }
   if (signature) *signature = removed ? sig : 0;
-  std::int64_t v = static_cast<std::int64_t>(w.positions.size() - removed);
-  std::int64_t b = static_cast<std::int64_t>(w.boundary.size() - removed_boundary);
+  std::int64_t v = static_cast<std::int64_t>(w.count - removed);
+  std::int64_t b = static_cast<std::int64_t>(w.boundary_count - removed_boundary);
   return static_cast<std::uint64_t>(2 * v - b - 2 * w.chi);
 }
 
 void Optimizer::Triangulate(RegionWork& w) {
   const TriangleRecordSet& set = rec_.submeshes[w.submesh];
   const auto& P = rec_.positions;
-  std::unordered_map<std::uint32_t, std::uint32_t> local;
+  std::vector<std::uint32_t> local(w.count, 0xFFFFFFFFu);  // by index in the region
   std::vector<Point2> points;
-  std::vector<std::uint32_t> global;
-  for (std::uint32_t p : w.positions) {
+  std::vector<std::uint32_t> global;  // pool index of each point
+  for (std::size_t i = 0; i < w.count; ++i) {
+    const std::uint32_t p = positions_[w.first + i];
     if (removable_[p]) continue;
-    local[p] = static_cast<std::uint32_t>(points.size());
+    local[i] = static_cast<std::uint32_t>(points.size());
     points.push_back(Project(P[p], w.axis));
-    global.push_back(p);
+    global.push_back(static_cast<std::uint32_t>(w.first + i));
   }
   std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;
-  for (auto [a, b] : w.boundary) {
+  for (auto [a, b] : Boundary(w)) {
     if (removable_[a]) continue;
     std::size_t guard = 0;
-    while (removable_[b] && guard++ <= w.boundary.size()) b = w.boundary_info.at(b).to;
+    while (removable_[b] && guard++ <= w.boundary_count) b = info_[At(w, b)].to;
     if (removable_[b]) return Fail(w, "a boundary loop lost all its vertices");
-    segments.push_back({local.at(a), local.at(b)});
+    segments.push_back({local[At(w, a) - w.first], local[At(w, b) - w.first]});
   }
   w.has_result = false;
   TriangulationResult tri = TriangulatePolygon(points, segments);
@@ -303,19 +345,21 @@ void Optimizer::Triangulate(RegionWork& w) {
   // Orientation, degeneracy, directed boundary and area.
   std::vector<std::uint64_t> want, got;
   for (auto [a, b] : segments) want.push_back(std::uint64_t{a} << 32 | b);
-  std::unordered_set<std::uint64_t> directed;
+  std::vector<std::uint64_t> directed;
   double area_new = 0, area_old = 0;
   for (auto& t : tri.triangles) {
     if (w.sign < 0) std::swap(t[1], t[2]);
     if (Orient2D(points[t[0]], points[t[1]], points[t[2]]) != w.sign)
       return Fail(w, "a new triangle is degenerate or flipped");
     area_new += std::fabs(Area2(points[t[0]], points[t[1]], points[t[2]]));
-    for (int k = 0; k < 3; ++k) directed.insert(std::uint64_t{t[k]} << 32 | t[(k + 1) % 3]);
+    for (int k = 0; k < 3; ++k) directed.push_back(std::uint64_t{t[k]} << 32 | t[(k + 1) % 3]);
   }
+  std::sort(directed.begin(), directed.end());
+  directed.erase(std::unique(directed.begin(), directed.end()), directed.end());
   for (std::uint64_t e : directed)
-    if (!directed.count((e << 32) | (e >> 32))) got.push_back(e);
+    if (!std::binary_search(directed.begin(), directed.end(), (e << 32) | (e >> 32)))
+      got.push_back(e);
   std::sort(want.begin(), want.end());
-  std::sort(got.begin(), got.end());
   if (want != got) return Fail(w, "the new triangles do not have the region's boundary");
   for (std::uint32_t r : *w.records) {
     const TriangleRecord& t = set.records[r];
@@ -327,8 +371,7 @@ void Optimizer::Triangulate(RegionWork& w) {
     return Fail(w, "area differs (overlapping triangles in the region)");
   w.result.clear();
   for (const auto& t : tri.triangles)
-    w.result.push_back(
-        {w.vertex_at.at(global[t[0]]), w.vertex_at.at(global[t[1]]), w.vertex_at.at(global[t[2]])});
+    w.result.push_back({vertices_[global[t[0]]], vertices_[global[t[1]]], vertices_[global[t[2]]]});
   w.has_result = true;
 }
 
@@ -451,8 +494,10 @@ void Optimizer::Apply() {
           emitted[region] = 1;
           const auto& result = merged[region]->result;
           std::unordered_set<std::uint64_t> directed;
-          for (const auto& t : result)
-            for (int k = 0; k < 3; ++k) directed.insert(std::uint64_t{t[k]} << 32 | t[(k + 1) % 3]);
+          if (flags)
+            for (const auto& t : result)
+              for (int k = 0; k < 3; ++k)
+                directed.insert(std::uint64_t{t[k]} << 32 | t[(k + 1) % 3]);
           for (const auto& t : result) {
             out.insert(out.end(), t.begin(), t.end());
             if (groups) out_groups.push_back(sm.smoothing_groups[r]);

@@ -21,20 +21,47 @@ namespace {
 
 using Vec3 = std::array<double, 3>;
 
-struct KeyHash {
-  std::size_t operator()(const std::array<std::uint64_t, 3>& k) const {
-    std::uint64_t h = k[0] * 0x9E3779B97F4A7C15ull;
-    h ^= k[1] + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
-    h ^= k[2] + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
-    return static_cast<std::size_t>(h);
+std::uint64_t Mix(std::uint64_t h) {
+  h ^= h >> 33;
+  h *= 0xFF51AFD7ED558CCDull;
+  h ^= h >> 33;
+  h *= 0xC4CEB9FE1A85EC53ull;
+  return h ^ (h >> 33);
+}
+
+// Open addressing over dense ids (no node per entry): the caller gives each key's hash and
+// says whether a stored id has the key.
+class IdTable {
+ public:
+  explicit IdTable(std::size_t n) {
+    std::size_t cap = 16;
+    while (cap < 2 * n) cap <<= 1;
+    slots_.assign(cap, kEmpty);
+    mask_ = cap - 1;
   }
+  // The id stored for the key, or `id` after storing it.
+  template <class Equal>
+  std::uint32_t FindOrInsert(std::uint64_t hash, std::uint32_t id, Equal equal) {
+    for (std::size_t i = Mix(hash) & mask_;; i = (i + 1) & mask_) {
+      if (slots_[i] == kEmpty) {
+        slots_[i] = id;
+        return id;
+      }
+      if (equal(slots_[i])) return slots_[i];
+    }
+  }
+
+ private:
+  static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> slots_;
+  std::size_t mask_ = 0;
 };
 
 std::uint64_t Bits(double d) { return std::bit_cast<std::uint64_t>(d == 0 ? 0.0 : d); }
 
 // Which corners of `target` move in a pose or a morph keyframe.
 void MarkMoving(const model::Asset& asset, std::uint16_t target, const model::VertexData& vd,
-                const std::vector<Vec3>& base, std::vector<std::uint8_t>& moves) {
+                const model::VertexElement& pos, std::vector<std::uint8_t>& moves) {
   if (asset.poses)
     for (const model::Pose& pose : *asset.poses) {
       if (pose.target != target) continue;
@@ -56,8 +83,9 @@ void MarkMoving(const model::Asset& asset, std::uint16_t target, const model::Ve
         for (std::uint32_t v = 0; v < vd.vertex_count; ++v) {
           const Float32* m = &kf.morph[stride * v];
           bool moved = false;
-          for (int k = 0; k < 3; ++k)
-            moved = moved || static_cast<double>(m[k].value) != base[v][k];
+          const std::array<double, 4> base =
+              model::DecodeElement(pos.type, vd.ElementBytes(pos, v));
+          for (int k = 0; k < 3; ++k) moved = moved || static_cast<double>(m[k].value) != base[k];
           if (stride == 6) {
             std::array<double, 4> n{};
             if (normal) n = model::DecodeElement(normal->type, vd.ElementBytes(*normal, v));
@@ -132,8 +160,12 @@ std::vector<std::array<std::uint32_t, 3>> SubmeshTriangles(const model::SubMesh&
 
 Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions& options) {
   AssetRecords out;
-  std::unordered_map<std::array<std::uint64_t, 3>, std::uint32_t, KeyHash> welded;
-  std::unordered_map<std::string, std::uint32_t> classes;
+  std::size_t all_vertices = 0;
+  for (std::size_t t = 0; t <= asset.submeshes.size(); ++t)
+    if (const model::VertexData* vd = asset.TargetGeometry(static_cast<std::uint16_t>(t)))
+      all_vertices += vd->vertex_count;
+  IdTable welded(all_vertices);
+  std::uint32_t classes = 0;
   std::map<std::vector<std::pair<std::uint16_t, std::uint32_t>>, std::uint32_t> skins;
   out.geometries.resize(asset.submeshes.size() + 1);
   for (std::size_t t = 0; t < out.geometries.size(); ++t) {
@@ -170,30 +202,54 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
         g.skin[v] = it->second;
       }
     }
-    std::vector<Vec3> base(vd->vertex_count);
-    welded.reserve(welded.size() + vd->vertex_count);
-    classes.reserve(classes.size() + vd->vertex_count);
-    std::string key;
+    out.positions.reserve(out.positions.size() + vd->vertex_count);
     for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
       std::array<double, 4> p = model::DecodeElement(pos->type, vd->ElementBytes(*pos, v));
-      base[v] = {p[0], p[1], p[2]};
-      // try_emplace: no node is allocated for a position already seen (most of them).
-      auto [it, added] =
-          welded.try_emplace(std::array<std::uint64_t, 3>{Bits(p[0]), Bits(p[1]), Bits(p[2])},
-                             static_cast<std::uint32_t>(out.positions.size()));
-      if (added) out.positions.push_back(base[v]);
-      g.position[v] = it->second;
-      key.clear();
-      for (const model::VertexElement& e : vd->elements) {
-        if (&e == pos) continue;
-        const std::uint8_t* bytes = vd->ElementBytes(e, v);
-        key.append(reinterpret_cast<const char*>(bytes), model::TypeInfo(e.type).size);
-      }
-      key.append(reinterpret_cast<const char*>(&g.skin[v]), sizeof(std::uint32_t));
-      auto [cit, cadded] = classes.try_emplace(key, static_cast<std::uint32_t>(classes.size()));
-      g.attributes[v] = cit->second;
+      const std::uint64_t bx = Bits(p[0]), by = Bits(p[1]), bz = Bits(p[2]);
+      const std::uint32_t id = welded.FindOrInsert(
+          bx ^ Mix(by ^ Mix(bz)), static_cast<std::uint32_t>(out.positions.size()),
+          [&](std::uint32_t other) {
+            const Vec3& q = out.positions[other];
+            return Bits(q[0]) == bx && Bits(q[1]) == by && Bits(q[2]) == bz;
+          });
+      if (id == out.positions.size()) out.positions.push_back({p[0], p[1], p[2]});
+      g.position[v] = id;
     }
-    MarkMoving(asset, static_cast<std::uint16_t>(t), *vd, base, g.moves);
+    // Attribute classes: equal bytes of every element but the position, and equal skins,
+    // share an id.
+    std::vector<const model::VertexElement*> others;
+    for (const model::VertexElement& e : vd->elements)
+      if (&e != pos) others.push_back(&e);
+    auto hash_of = [&](std::uint32_t v) {
+      std::uint64_t h = g.skin[v];
+      for (const model::VertexElement* e : others) {
+        const std::uint8_t* b = vd->ElementBytes(*e, v);
+        const std::size_t size = model::TypeInfo(e->type).size;
+        std::size_t i = 0;
+        for (; i + 4 <= size; i += 4) {
+          std::uint32_t w;
+          std::memcpy(&w, b + i, 4);
+          h = Mix(h ^ w);
+        }
+        for (; i < size; ++i) h = Mix(h ^ b[i]);
+      }
+      return h;
+    };
+    auto equal = [&](std::uint32_t x, std::uint32_t y) {
+      if (g.skin[x] != g.skin[y]) return false;
+      for (const model::VertexElement* e : others)
+        if (std::memcmp(vd->ElementBytes(*e, x), vd->ElementBytes(*e, y),
+                        model::TypeInfo(e->type).size) != 0)
+          return false;
+      return true;
+    };
+    IdTable table(vd->vertex_count);
+    for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
+      const std::uint32_t first =
+          table.FindOrInsert(hash_of(v), v, [&](std::uint32_t other) { return equal(other, v); });
+      g.attributes[v] = first == v ? classes++ : g.attributes[first];
+    }
+    MarkMoving(asset, static_cast<std::uint16_t>(t), *vd, *pos, g.moves);
   }
 
   const double cos_limit = std::cos(options.angle_degrees * std::numbers::pi / 180.0);
@@ -242,43 +298,75 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       }
       rec.eligible = valid;
     }
-    // Edge matching by sorting (undirected position pair, record edge).
-    struct EdgeKey {
-      std::uint64_t key;
-      std::uint32_t rec_edge;
-    };
-    std::vector<EdgeKey> keys;
-    keys.reserve(3 * n);
-    for (std::uint32_t r = 0; r < n; ++r) {
-      if (!set.records[r].eligible) continue;
-      for (std::uint32_t e = 0; e < 3; ++e) {
-        std::uint64_t a = set.records[r].position[e], b = set.records[r].position[(e + 1) % 3];
-        keys.push_back({std::min(a, b) << 32 | std::max(a, b), 3 * r + e});
-      }
+    // Edge matching: each record edge listed under its lower position (counting sort), then
+    // within each list the edges with the same other end. Exactly two, in opposite
+    // directions, of two records: neighbours.
+    std::vector<std::uint32_t> start(out.positions.size() + 1, 0);
+    for (std::uint32_t r = 0; r < n; ++r)
+      if (set.records[r].eligible)
+        for (std::uint32_t e = 0; e < 3; ++e)
+          ++start[std::min(set.records[r].position[e], set.records[r].position[(e + 1) % 3]) + 1];
+    for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+    std::vector<std::uint32_t> edges(start.back());
+    {
+      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+      for (std::uint32_t r = 0; r < n; ++r)
+        if (set.records[r].eligible)
+          for (std::uint32_t e = 0; e < 3; ++e)
+            edges[fill[std::min(set.records[r].position[e],
+                                set.records[r].position[(e + 1) % 3])]++] = 3 * r + e;
     }
-    std::sort(keys.begin(), keys.end(), [](const EdgeKey& x, const EdgeKey& y) {
-      return x.key != y.key ? x.key < y.key : x.rec_edge < y.rec_edge;
-    });
-    for (std::size_t i = 0; i < keys.size();) {
-      std::size_t j = i;
-      while (j < keys.size() && keys[j].key == keys[i].key) ++j;
-      if (j - i == 2) {
-        std::uint32_t x = keys[i].rec_edge, y = keys[i + 1].rec_edge;
+    auto other_end = [&](std::uint32_t x) {
+      const TriangleRecord& rx = set.records[x / 3];
+      return std::max(rx.position[x % 3], rx.position[(x % 3 + 1) % 3]);
+    };
+    for (std::size_t p = 0; p + 1 < start.size(); ++p) {
+      const std::uint32_t* b = edges.data() + start[p];
+      const std::uint32_t* e = edges.data() + start[p + 1];
+      const std::size_t count = static_cast<std::size_t>(e - b);
+      if (count < 2) continue;
+      auto pair = [&](std::uint32_t x, std::uint32_t y) {
         TriangleRecord &rx = set.records[x / 3], &ry = set.records[y / 3];
         // Opposite directions: x goes P->Q, y goes Q->P.
         if (rx.position[x % 3] == ry.position[(y % 3 + 1) % 3] && x / 3 != y / 3) {
           rx.neighbour[x % 3] = y;
           ry.neighbour[y % 3] = x;
         }
+      };
+      if (count <= 16) {
+        for (std::size_t i = 0; i < count; ++i) {
+          const std::uint32_t oi = other_end(b[i]);
+          std::uint32_t partner = 0, same = 0;
+          for (std::size_t j = 0; j < count; ++j)
+            if (j != i && other_end(b[j]) == oi) {
+              ++same;
+              partner = b[j];
+            }
+          if (same == 1 && b[i] < partner) pair(b[i], partner);
+        }
+        continue;
       }
-      i = j;
+      // High valence: sort by the other end instead of comparing every pair.
+      std::sort(edges.begin() + start[p], edges.begin() + start[p + 1],
+                [&](std::uint32_t x, std::uint32_t y) {
+                  const std::uint32_t ox = other_end(x), oy = other_end(y);
+                  return ox != oy ? ox < oy : x < y;
+                });
+      for (std::size_t i = 0; i < count;) {
+        std::size_t j = i + 1;
+        while (j < count && other_end(b[j]) == other_end(b[i])) ++j;
+        if (j - i == 2) pair(b[i], b[i + 1]);
+        i = j;
+      }
     }
+    std::vector<std::uint32_t>().swap(edges);
+    std::vector<std::uint32_t>().swap(start);
     // Merge conditions per matched pair.
     for (std::uint32_t r = 0; r < n; ++r) {
       TriangleRecord& rx = set.records[r];
       for (std::uint32_t e = 0; e < 3; ++e) {
-        if (rx.neighbour[e] < 0) continue;
-        std::uint32_t y = static_cast<std::uint32_t>(rx.neighbour[e]);
+        if (!rx.has_neighbour(e)) continue;
+        std::uint32_t y = rx.neighbour[e];
         if (y / 3 < r) {
           rx.mergeable[e] = set.records[y / 3].mergeable[y % 3];
           continue;
@@ -317,19 +405,21 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       }
     }
     // Regions.
-    std::vector<std::int64_t> root(n, -1);
+    constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+    std::vector<std::uint32_t> root;
     if (options.exact()) {
       UnionFind uf(n);
       for (std::uint32_t r = 0; r < n; ++r)
         for (std::uint32_t e = 0; e < 3; ++e)
-          if (set.records[r].mergeable[e])
-            uf.Unite(r, static_cast<std::uint32_t>(set.records[r].neighbour[e] / 3));
-      for (std::uint32_t r = 0; r < n; ++r) root[r] = uf.Find(r);
+          if (set.records[r].mergeable[e]) uf.Unite(r, set.records[r].neighbour[e] / 3);
+      for (std::uint32_t r = 0; r < n; ++r) uf.parent[r] = uf.Find(r);
+      root = std::move(uf.parent);
     } else {
       // Grow from seeds against the seed's plane so that deviations cannot accumulate.
+      root.assign(n, kNone);
       std::vector<std::uint32_t> stack;
       for (std::uint32_t seed = 0; seed < n; ++seed) {
-        if (root[seed] >= 0) continue;
+        if (root[seed] != kNone) continue;
         root[seed] = seed;
         const TriangleRecord& sr = set.records[seed];
         if (!sr.eligible) continue;
@@ -343,8 +433,8 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
           stack.pop_back();
           for (std::uint32_t e = 0; e < 3; ++e) {
             if (!set.records[r].mergeable[e]) continue;
-            std::uint32_t y = static_cast<std::uint32_t>(set.records[r].neighbour[e] / 3);
-            if (root[y] >= 0) continue;
+            std::uint32_t y = set.records[r].neighbour[e] / 3;
+            if (root[y] != kNone) continue;
             const TriangleRecord& ry = set.records[y];
             Vec3 ny = TriangleNormal(out.positions[ry.position[0]], out.positions[ry.position[1]],
                                      out.positions[ry.position[2]]);
@@ -367,7 +457,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     for (std::uint32_t r = 0; r < n; ++r) ++size[root[r]];
     std::vector<std::int32_t> region_of_root(n, -1);
     for (std::uint32_t r = 0; r < n; ++r) {
-      std::uint32_t rt = static_cast<std::uint32_t>(root[r]);
+      std::uint32_t rt = root[r];
       if (size[rt] < 2) {
         set.group1.push_back(r);
         continue;
@@ -384,8 +474,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     // edge then.
     for (TriangleRecord& rec : set.records)
       for (std::uint32_t e = 0; e < 3; ++e)
-        if (rec.mergeable[e] &&
-            set.records[static_cast<std::size_t>(rec.neighbour[e] / 3)].region != rec.region)
+        if (rec.mergeable[e] && set.records[rec.neighbour[e] / 3].region != rec.region)
           rec.mergeable[e] = false;
   }
   return out;
@@ -397,8 +486,9 @@ std::vector<std::vector<std::uint32_t>> BoundaryLoops(const TriangleRecordSet& s
   for (std::uint32_t r : set.regions[region]) {
     const TriangleRecord& rec = set.records[r];
     for (std::uint32_t e = 0; e < 3; ++e) {
-      std::int64_t nb = rec.neighbour[e];
-      if (nb >= 0 && set.records[static_cast<std::size_t>(nb / 3)].region == rec.region) continue;
+      if (rec.has_neighbour(static_cast<int>(e)) &&
+          set.records[rec.neighbour[e] / 3].region == rec.region)
+        continue;
       next.emplace(rec.position[e], rec.position[(e + 1) % 3]);
     }
   }

@@ -40,9 +40,11 @@ struct TriangleRecord {
   std::array<std::uint32_t, 3> position{};  // welded position ids
   std::int32_t region = -1;                 // -1: JL_group1; else the JL_group2 region id
   bool eligible = false;                    // non-degenerate, no moving corner
-  // Neighbour across edge e as record * 3 + its edge, or -1 (open, non-manifold, or
-  // inconsistently oriented).
-  std::array<std::int64_t, 3> neighbour{-1, -1, -1};
+  // Neighbour across edge e as record * 3 + its edge (fits: a submesh has at most 2^32 - 1
+  // indices), or kNoNeighbour (open, non-manifold, or inconsistently oriented).
+  static constexpr std::uint32_t kNoNeighbour = 0xFFFFFFFFu;
+  std::array<std::uint32_t, 3> neighbour{kNoNeighbour, kNoNeighbour, kNoNeighbour};
+  bool has_neighbour(int e) const { return neighbour[e] != kNoNeighbour; }
   std::array<bool, 3> mergeable{};  // the neighbour across edge e may join the same region
 };
 
