@@ -466,6 +466,91 @@ TEST(Drc, SubmeshesMaterialsAndNamesSurvive) {
   EXPECT_EQ(decoded->submesh_names->size(), input.submeshes.size());
 }
 
+// `a` as exporters that do not weld write it: every corner its own vertex, and every float
+// component of every second copy one ulp away, so exact deduplication cannot merge them back.
+model::Asset Unwelded(const model::Asset& a) {
+  model::Asset out = a;
+  for (std::size_t s = 0; s < a.submeshes.size(); ++s) {
+    const model::SubMesh& src = a.submeshes[s];
+    const model::VertexData& g = *a.GeometryOf(src);
+    model::SubMesh& sm = out.submeshes[s];
+    model::VertexData copy;
+    copy.elements = g.elements;
+    copy.buffers = g.buffers;
+    copy.vertex_count = static_cast<std::uint32_t>(src.index.indices.size());
+    for (std::size_t b = 0; b < g.buffers.size(); ++b) {
+      copy.buffers[b].data.clear();
+      for (std::uint32_t v : src.index.indices) {
+        const std::uint8_t* from =
+            g.buffers[b].data.data() + std::size_t{v} * g.buffers[b].vertex_size;
+        copy.buffers[b].data.insert(copy.buffers[b].data.end(), from,
+                                    from + g.buffers[b].vertex_size);
+      }
+    }
+    for (std::uint32_t c = 1; c < copy.vertex_count; c += 2)
+      for (const model::VertexElement& e : copy.elements) {
+        if (e.type > model::kFloat4) continue;
+        float* f = reinterpret_cast<float*>(copy.ElementBytes(e, c));
+        for (int k = 0; k <= e.type; ++k) f[k] = std::nextafter(f[k], INFINITY);
+      }
+    sm.use_shared_vertices = false;
+    sm.geometry = std::move(copy);
+    sm.index.is_32bit = true;
+    for (std::uint32_t i = 0; i < sm.index.indices.size(); ++i) sm.index.indices[i] = i;
+  }
+  out.shared_geometry.reset();
+  out.edge_lists.reset();
+  out.lod.reset();
+  return out;
+}
+
+// Values that quantize to the same integers are stored once: an unwelded mesh whose copies
+// differ by an ulp decodes to about the vertices of the welded one (a copy one ulp across a
+// quantization step stays apart) and costs about its bytes.
+TEST(DracoWeld, CornersEqualAfterQuantizationAreOnePoint) {
+  for (const char* name : {"models_knot.mesh", "models_ShaderSystem.mesh"}) {
+    SCOPED_TRACE(name);
+    const model::Asset welded = Load(CorpusFile("ogre", name));
+    const model::Asset unwelded = Unwelded(welded);
+    ASSERT_EQ(model::ComputeStats(unwelded).triangles, model::ComputeStats(welded).triangles);
+    for (const char* ext : {".drc", ".glb"}) {
+      SCOPED_TRACE(ext);
+      Published a = PublishAs(welded, ext, {.optimize = false});
+      Published b = PublishAs(unwelded, ext, {.optimize = false});
+      Diagnostics diag;
+      Result<model::Asset> da = formats::ReadAsset(std::string("a") + ext, a.bytes, diag);
+      Result<model::Asset> db = formats::ReadAsset(std::string("b") + ext, b.bytes, diag);
+      ASSERT_TRUE(da.ok() && db.ok());
+      const model::AssetStats sa = model::ComputeStats(*da), sb = model::ComputeStats(*db);
+      EXPECT_EQ(sb.triangles, sa.triangles);
+      EXPECT_LE(sb.vertices, sa.vertices * 105 / 100);
+      EXPECT_LT(sb.vertices, model::ComputeStats(unwelded).vertices / 2);
+      EXPECT_LE(b.bytes.size(), a.bytes.size() * 11 / 10);
+      // The same surface: within the requested error of the input either way.
+      EXPECT_LE(b.report.max_error_achieved, b.report.max_error_requested);
+    }
+  }
+}
+
+// Draco's bitstream has no tangent type: our .drc names the attribute, so that it reads back
+// as tangents (not as an anonymous generic attribute the reader would skip).
+TEST(Drc, TangentsReadBackAsTangents) {
+  const model::Asset input = Load(CorpusFile("ogre", "models_ShaderSystem.mesh"));
+  ASSERT_NE(input.submeshes[0].geometry->FindElement(model::kTangent), nullptr);
+  Published p = PublishAs(input, ".drc", {.optimize = false});
+  Diagnostics diag;
+  Result<model::Asset> decoded = formats::drc::Read(p.bytes, diag);
+  ASSERT_TRUE(decoded.ok());
+  const model::VertexData& g = *decoded->GeometryOf(decoded->submeshes[0]);
+  const model::VertexElement* t = g.FindElement(model::kTangent);
+  ASSERT_NE(t, nullptr);
+  // Unit-length directions after the 8-bit quantization, not zeros.
+  for (std::uint32_t v = 0; v < g.vertex_count; ++v) {
+    const std::array<double, 4> x = model::DecodeElement(t->type, g.ElementBytes(*t, v));
+    EXPECT_NEAR(std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]), 1.0, 0.02) << v;
+  }
+}
+
 // --- acceptance 5: one warning per part the writer cannot carry, --strict refuses -----------
 
 std::size_t WarningsNaming(const Diagnostics& diag, const std::string& part) {

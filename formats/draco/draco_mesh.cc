@@ -9,8 +9,13 @@
 #include <limits>
 #include <unordered_map>
 
+#include "draco/attributes/attribute_octahedron_transform.h"
+#include "draco/attributes/attribute_quantization_transform.h"
 #include "draco/attributes/geometry_attribute.h"
 #include "draco/attributes/point_attribute.h"
+#include "draco/compression/attributes/normal_compression_utils.h"
+#include "draco/compression/expert_encode.h"
+#include "draco/core/quantization_utils.h"
 #include "draco/mesh/mesh.h"
 #include "model/vertex_format.h"
 #include "records/triangle_records.h"
@@ -436,10 +441,226 @@ Result<model::SubMesh> FromDracoMesh(const draco::Mesh& mesh, VOrigin v_origin, 
   return sm;
 }
 
-std::uint64_t PrepareForEncoding(draco::Mesh& mesh) {
+namespace {
+
+bool Quantized(const draco::PointAttribute& a) {
+  return a.data_type() == draco::DT_FLOAT32 && a.attribute_type() != GeometryAttribute::POSITION;
+}
+
+int QuantizationBits(const draco::PointAttribute& a, const Quantization& q) {
+  switch (a.attribute_type()) {
+    case GeometryAttribute::NORMAL:
+      return q.normal_bits;
+    case GeometryAttribute::TEX_COORD:
+      return q.texcoord_bits;
+    default:
+      return q.other_bits;
+  }
+}
+
+// The box of a float attribute other than position and normal, as Draco computes it.
+draco::AttributeQuantizationTransform BoxOf(const draco::PointAttribute& a, int bits) {
+  draco::AttributeQuantizationTransform t;
+  if (!t.ComputeParameters(a, bits)) {  // non-finite values: a unit box, as Draco would fail
+    std::vector<float> zero(static_cast<std::size_t>(a.num_components()), 0.f);
+    t.SetParameters(bits, zero.data(), a.num_components(), 1.f);
+  }
+  return t;
+}
+
+}  // namespace
+
+void SetQuantization(draco::ExpertEncoder& encoder, const draco::Mesh& mesh,
+                     const Quantization& q) {
+  for (int i = 0; i < mesh.num_attributes(); ++i) {
+    const draco::PointAttribute& a = *mesh.attribute(i);
+    if (a.attribute_type() == GeometryAttribute::POSITION) {
+      encoder.SetAttributeExplicitQuantization(i, q.position_bits, 3, q.position_origin,
+                                               q.position_range);
+    } else if (a.attribute_type() == GeometryAttribute::NORMAL && Quantized(a)) {
+      encoder.SetAttributeQuantization(i, q.normal_bits);
+    } else if (Quantized(a)) {
+      auto box = q.boxes.find(i);
+      draco::AttributeQuantizationTransform t = BoxOf(a, QuantizationBits(a, q));
+      if (box != q.boxes.end())
+        t.SetParameters(QuantizationBits(a, q), box->second.first.data(), a.num_components(),
+                        box->second.second);
+      encoder.SetAttributeExplicitQuantization(i, QuantizationBits(a, q), a.num_components(),
+                                               t.min_values().data(), t.range());
+    }
+  }
+}
+
+std::uint64_t PrepareForEncoding(draco::Mesh& mesh, Quantization& q) {
   mesh.DeduplicateAttributeValues();
   mesh.DeduplicatePointIds();
+  const std::uint32_t n = mesh.num_points();
   const draco::PointAttribute* position = mesh.GetNamedAttribute(GeometryAttribute::POSITION);
+  if (position == nullptr) return 0;
+
+  // Per float attribute: its values that quantize to the same integers (Draco's own
+  // transforms, with the parameters SetQuantization gives the encoder) become one value.
+  // Position values only where no face has two corners in one class: Draco builds
+  // connectivity on position values and would drop such a face.
+  bool changed = false;
+  for (int i = 0; i < mesh.num_attributes(); ++i) {
+    draco::PointAttribute& a = *mesh.attribute(i);
+    std::unique_ptr<draco::AttributeTransform> t;
+    if (a.attribute_type() == GeometryAttribute::POSITION) {
+      auto qt = std::make_unique<draco::AttributeQuantizationTransform>();
+      qt->SetParameters(q.position_bits, q.position_origin, 3, q.position_range);
+      t = std::move(qt);
+    } else if (a.attribute_type() == GeometryAttribute::NORMAL && Quantized(a)) {
+      auto ot = std::make_unique<draco::AttributeOctahedronTransform>();
+      ot->SetParameters(q.normal_bits);
+      t = std::move(ot);
+    } else if (Quantized(a)) {
+      auto box =
+          std::make_unique<draco::AttributeQuantizationTransform>(BoxOf(a, QuantizationBits(a, q)));
+      q.boxes[i] = {box->min_values(), box->range()};
+      t = std::move(box);
+    } else {
+      continue;
+    }
+    // The integers of each used value, computed from one point that uses it (point ids given
+    // explicitly: without them the transform's loop runs over points or values by version).
+    const std::size_t values = a.size();
+    std::vector<std::uint8_t> used(values, 0);
+    std::vector<draco::PointIndex> sample;
+    std::vector<std::uint32_t> sampled_value;
+    for (std::uint32_t p = 0; p < n; ++p) {
+      const std::uint32_t v = a.mapped_index(draco::PointIndex(p)).value();
+      if (used[v]) continue;
+      used[v] = 1;
+      sample.push_back(draco::PointIndex(p));
+      sampled_value.push_back(v);
+    }
+    std::unique_ptr<draco::PointAttribute> portable =
+        t->InitTransformedAttribute(a, static_cast<int>(sample.size()));
+    if (!t->TransformAttribute(a, sample, portable.get())) continue;
+    const std::size_t comps = static_cast<std::size_t>(portable->num_components());
+    const auto* ints =
+        reinterpret_cast<const std::int32_t*>(portable->GetAddress(draco::AttributeValueIndex(0)));
+    std::vector<std::int32_t> key(values * comps, 0);
+    for (std::size_t k = 0; k < sample.size(); ++k)
+      std::copy(ints + k * comps, ints + (k + 1) * comps, key.begin() + sampled_value[k] * comps);
+    std::vector<std::uint32_t> order;
+    for (std::uint32_t v = 0; v < values; ++v)
+      if (used[v]) order.push_back(v);
+    auto key_of = [&](std::uint32_t v) { return key.begin() + v * comps; };
+    std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
+      const int c = std::memcmp(&*key_of(x), &*key_of(y), comps * sizeof(std::int32_t));
+      return c != 0 ? c < 0 : x < y;
+    });
+    std::vector<std::uint32_t> cls(values, 0);  // first value of the class, in sorted order
+    for (std::size_t k = 0; k < order.size(); ++k)
+      cls[order[k]] =
+          k > 0 && std::equal(key_of(order[k]), key_of(order[k]) + comps, key_of(order[k - 1]))
+              ? cls[order[k - 1]]
+              : order[k];
+    std::vector<std::uint8_t> keep(values, 0);
+    if (&a == position)
+      for (draco::FaceIndex f(0); f < mesh.num_faces(); ++f) {
+        const draco::Mesh::Face& face = mesh.face(f);
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t x = a.mapped_index(face[k]).value(),
+                              y = a.mapped_index(face[(k + 1) % 3]).value();
+          if (x != y && cls[x] == cls[y]) keep[x] = keep[y] = 1;
+        }
+      }
+    std::vector<std::uint32_t> canonical(values);
+    for (std::size_t k = 0; k < order.size();) {
+      std::size_t j = k;
+      std::int64_t first = -1;
+      for (; j < order.size() && cls[order[j]] == cls[order[k]]; ++j)
+        if (first < 0 && !keep[order[j]]) first = order[j];
+      for (std::size_t m = k; m < j; ++m)
+        canonical[order[m]] = keep[order[m]] ? order[m] : static_cast<std::uint32_t>(first);
+      k = j;
+    }
+    // Each merged class's value moves to the centre of its cell: the encoder's own arithmetic
+    // may then differ from the transform's by an ulp without taking it into another cell
+    // (near a cell's edge it could, and every merged value would follow). A class whose
+    // centre does not quantize back into it is left unmerged.
+    const int comps_in = a.num_components();
+    std::vector<std::uint32_t> moved;  // canonical values given their cell's centre
+    std::vector<float> saved;          // their values before
+    {
+      draco::Dequantizer deq;
+      draco::OctahedronToolBox octahedron;
+      const bool normal = a.attribute_type() == GeometryAttribute::NORMAL;
+      std::vector<float> min(static_cast<std::size_t>(comps_in), 0.f);
+      float range = 1;
+      int bits = q.normal_bits;
+      if (normal) {
+        octahedron.SetQuantizationBits(q.normal_bits);
+      } else if (&a == position) {
+        std::copy(q.position_origin, q.position_origin + 3, min.begin());
+        range = q.position_range;
+        bits = q.position_bits;
+      } else {
+        min = q.boxes[i].first;
+        range = q.boxes[i].second;
+        bits = QuantizationBits(a, q);
+      }
+      deq.Init(range, (1 << bits) - 1);
+      std::vector<float> value(static_cast<std::size_t>(comps_in));
+      for (std::size_t k = 0; k < order.size(); ++k) {
+        const std::uint32_t v = order[k];
+        if (canonical[v] != v || keep[v]) continue;
+        // Only classes of two or more values.
+        const bool alone = (k + 1 >= order.size() || canonical[order[k + 1]] != v) &&
+                           (k == 0 || canonical[order[k - 1]] != v);
+        if (alone) continue;
+        a.GetValue(draco::AttributeValueIndex(v), value.data());
+        saved.insert(saved.end(), value.begin(), value.end());
+        moved.push_back(v);
+        std::vector<float> centre(static_cast<std::size_t>(comps_in));
+        if (normal)
+          octahedron.QuantizedOctahedralCoordsToUnitVector(key_of(v)[0], key_of(v)[1],
+                                                           centre.data());
+        else
+          for (int c = 0; c < comps_in; ++c)
+            centre[static_cast<std::size_t>(c)] = deq.DequantizeFloat(key_of(v)[c]) + min[c];
+        a.SetAttributeValue(draco::AttributeValueIndex(v), centre.data());
+      }
+    }
+    if (!moved.empty()) {
+      std::vector<std::uint32_t> sample_of(values, 0);
+      for (std::size_t k = 0; k < sampled_value.size(); ++k)
+        sample_of[sampled_value[k]] = static_cast<std::uint32_t>(k);
+      std::vector<draco::PointIndex> check;
+      for (std::uint32_t v : moved) check.push_back(sample[sample_of[v]]);
+      std::unique_ptr<draco::PointAttribute> again =
+          t->InitTransformedAttribute(a, static_cast<int>(check.size()));
+      t->TransformAttribute(a, check, again.get());
+      const auto* back =
+          reinterpret_cast<const std::int32_t*>(again->GetAddress(draco::AttributeValueIndex(0)));
+      std::vector<std::uint8_t> undo(values, 0);
+      for (std::size_t k = 0; k < moved.size(); ++k) {
+        const std::uint32_t v = moved[k];
+        if (std::equal(back + k * comps, back + (k + 1) * comps, key_of(v))) continue;
+        a.SetAttributeValue(draco::AttributeValueIndex(v), saved.data() + k * comps_in);
+        undo[v] = 1;
+      }
+      for (std::uint32_t w : order)
+        if (undo[canonical[w]]) canonical[w] = w;
+    }
+    bool merges = false;
+    for (std::uint32_t v : order) merges = merges || canonical[v] != v;
+    if (!merges) continue;
+    changed = true;
+    std::vector<std::uint32_t> mapped(n);
+    for (std::uint32_t p = 0; p < n; ++p)
+      mapped[p] = canonical[a.mapped_index(draco::PointIndex(p)).value()];
+    // Values no point uses any more stay in the attribute (Draco encodes values per point, so
+    // they cost nothing): the encoder then computes the box SetQuantization assumes.
+    a.SetExplicitMapping(n);
+    for (std::uint32_t p = 0; p < n; ++p)
+      a.SetPointMapEntry(draco::PointIndex(p), draco::AttributeValueIndex(mapped[p]));
+  }
+  if (changed) mesh.DeduplicatePointIds();
+
   std::uint64_t degenerate = 0;
   for (draco::FaceIndex f(0); f < mesh.num_faces(); ++f) {
     const draco::Mesh::Face& face = mesh.face(f);

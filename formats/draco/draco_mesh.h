@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -15,7 +16,8 @@
 
 namespace draco {
 class Mesh;
-}
+class ExpertEncoder;
+}  // namespace draco
 
 namespace meshpress::formats::draco_io {
 
@@ -64,10 +66,33 @@ Result<std::vector<SubmeshMesh>> ToDracoMeshes(const model::Asset& asset, VOrigi
 Result<model::SubMesh> FromDracoMesh(const draco::Mesh& mesh, VOrigin v, const double* transform,
                                      std::string material);
 
+// How the attributes of an encoded mesh are quantized: positions on an explicit grid (one
+// for the whole scene), normals octahedral, other float attributes (texture coordinates,
+// float colours, tangents) on a box computed once from their own values and then given to
+// the encoder explicitly, so that WeldQuantized and the encoder agree to the bit.
+struct Quantization {
+  int position_bits = 11;
+  float position_origin[3] = {0, 0, 0};
+  float position_range = 1;
+  int normal_bits = 8;
+  int texcoord_bits = 12;
+  int other_bits = 8;  // float colours, tangents, other float generics
+  // By attribute id: the box (minimum per component, range) of each float attribute other
+  // than position and normal, filled by PrepareForEncoding from the values before merging.
+  std::map<int, std::pair<std::vector<float>, float>> boxes;
+};
+
+// Gives `encoder` (built on `mesh`) the quantization of every float attribute of `mesh`
+// (after PrepareForEncoding with the same `q`).
+void SetQuantization(draco::ExpertEncoder& encoder, const draco::Mesh& mesh, const Quantization& q);
+
 // Merges equal attribute values and equal points (lossless): Draco builds connectivity on
 // position values, so seams with distinct UVs or normals would otherwise cut the mesh apart.
-// Returns the faces with two corners at one position, which Draco's encoder then drops.
-std::uint64_t PrepareForEncoding(draco::Mesh& mesh);
+// Then merges points whose every attribute quantizes to the same integers under `q` (their
+// decoded values are the same whether merged or not), except where merging would give a face
+// two corners at one quantized position. Returns the faces with two corners at one position
+// (before quantization), which Draco's encoder drops.
+std::uint64_t PrepareForEncoding(draco::Mesh& mesh, Quantization& q);
 std::string DegenerateMessage(std::uint64_t faces);
 
 // Appends a submesh name entry to `asset` (creating the name table).

@@ -11,6 +11,7 @@
 #include "draco/attributes/point_attribute.h"
 #include "draco/compression/decode.h"
 #include "draco/compression/encode.h"
+#include "draco/compression/expert_encode.h"
 #include "draco/mesh/mesh.h"
 #include "draco/metadata/geometry_metadata.h"
 
@@ -21,6 +22,8 @@ using draco::GeometryAttribute;
 
 constexpr char kMetaPrefix[] = "meshpress:submesh:";
 constexpr char kSubmeshAttribute[] = "meshpress:submesh";
+// Draco's bitstream has no tangent type (its decoder gives GENERIC): named in the metadata.
+constexpr char kTangentAttribute[] = "meshpress:tangent";
 
 std::string MetaKey(std::size_t k, const char* what) {
   return kMetaPrefix + std::to_string(k) + ":" + what;
@@ -141,6 +144,12 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
     mesh.AddAttributeMetadata(mesh.GetNamedAttributeId(GeometryAttribute::GENERIC),
                               std::move(att_metadata));
   }
+  if (const int tangent = mesh.GetNamedAttributeId(GeometryAttribute::TANGENT); tangent >= 0) {
+    auto att_metadata = std::make_unique<draco::AttributeMetadata>();
+    att_metadata->AddEntryString("name", kTangentAttribute);
+    mesh.AddAttributeMetadata(tangent, std::move(att_metadata));
+    mesh.attribute(tangent)->set_attribute_type(GeometryAttribute::GENERIC);
+  }
   draco::GeometryMetadata* meta = mesh.metadata();
   for (std::size_t k = 0; k < parts.size(); ++k) {
     meta->AddEntryString(MetaKey(k, "name"), parts[k].name);
@@ -175,18 +184,18 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
                       " needs more than 30 quantization bits for this model's extent");
   const float range = static_cast<float>(spacing * (std::ldexp(1.0, bits) - 1));
 
-  if (const std::uint64_t degenerate = draco_io::PrepareForEncoding(mesh))
+  draco_io::Quantization q;
+  q.position_bits = bits;
+  std::copy(origin, origin + 3, q.position_origin);
+  q.position_range = range;
+  if (const std::uint64_t degenerate = draco_io::PrepareForEncoding(mesh, q))
     diag.Warn("degenerate_triangles", draco_io::DegenerateMessage(degenerate));
-  draco::Encoder encoder;
+  draco::ExpertEncoder encoder(mesh);
   const int speed = 10 - std::clamp(options.compression_level, 0, 10);
   encoder.SetSpeedOptions(speed, speed);
-  encoder.SetAttributeExplicitQuantization(GeometryAttribute::POSITION, bits, 3, origin, range);
-  encoder.SetAttributeQuantization(GeometryAttribute::NORMAL, 8);
-  encoder.SetAttributeQuantization(GeometryAttribute::TEX_COORD, 12);
-  encoder.SetAttributeQuantization(GeometryAttribute::COLOR, 8);
-  encoder.SetAttributeQuantization(GeometryAttribute::TANGENT, 8);
+  draco_io::SetQuantization(encoder, mesh, q);
   draco::EncoderBuffer buffer;
-  draco::Status st = encoder.EncodeMeshToBuffer(mesh, &buffer);
+  draco::Status st = encoder.EncodeToBuffer(&buffer);
   if (!st.ok())
     return Status(ErrorCode::kUnsupported, "Draco encoder: " + std::string(st.error_msg()));
   return std::vector<std::uint8_t>(buffer.data(), buffer.data() + buffer.size());
@@ -204,7 +213,16 @@ Result<model::Asset> Read(std::span<const std::uint8_t> bytes, Diagnostics& diag
   draco::Decoder decoder;
   auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
   if (!decoded.ok()) return InvalidInput("Draco decoder: " + decoded.status().error_msg_string());
-  const draco::Mesh& mesh = *decoded.value();
+  draco::Mesh& decoded_mesh = *decoded.value();
+  if (const int tangent = decoded_mesh.GetAttributeIdByMetadataEntry("name", kTangentAttribute);
+      tangent >= 0) {
+    // A copy, so that the mesh's index of named attributes learns the type.
+    auto copy = std::make_unique<draco::PointAttribute>();
+    copy->CopyFrom(*decoded_mesh.attribute(tangent));
+    copy->set_attribute_type(GeometryAttribute::TANGENT);
+    decoded_mesh.SetAttribute(tangent, std::move(copy));
+  }
+  const draco::Mesh& mesh = decoded_mesh;
 
   ASSIGN_OR_RETURN(model::SubMesh all,
                    draco_io::FromDracoMesh(mesh, draco_io::VOrigin::kAsIs, nullptr, ""));

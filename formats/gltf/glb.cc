@@ -228,28 +228,16 @@ Result<Compressed> Compress(draco::Mesh& mesh, const Grid& grid, int level) {
         break;
     }
   }
-  c.degenerate = static_cast<std::uint32_t>(draco_io::PrepareForEncoding(mesh));
+  draco_io::Quantization q;
+  q.position_bits = grid.bits;
+  std::copy(grid.lo, grid.lo + 3, q.position_origin);
+  q.position_range = grid.hi[0] - grid.lo[0];
+  c.degenerate = static_cast<std::uint32_t>(draco_io::PrepareForEncoding(mesh, q));
   draco::ExpertEncoder encoder(mesh);
   const int speed = 10 - std::clamp(level, 0, 10);
   encoder.SetSpeedOptions(speed, speed);
   encoder.SetTrackEncodedProperties(true);
-  const float range = grid.hi[0] - grid.lo[0];
-  for (int i = 0; i < mesh.num_attributes(); ++i) {
-    const draco::PointAttribute* a = mesh.attribute(i);
-    switch (a->attribute_type()) {
-      case draco::GeometryAttribute::POSITION:
-        encoder.SetAttributeExplicitQuantization(i, grid.bits, 3, grid.lo, range);
-        break;
-      case draco::GeometryAttribute::NORMAL:
-        encoder.SetAttributeQuantization(i, 8);
-        break;
-      case draco::GeometryAttribute::TEX_COORD:
-        encoder.SetAttributeQuantization(i, 12);
-        break;
-      default:  // colours as floats, tangents
-        if (a->data_type() == draco::DT_FLOAT32) encoder.SetAttributeQuantization(i, 8);
-    }
-  }
+  draco_io::SetQuantization(encoder, mesh, q);
   draco::EncoderBuffer buffer;
   draco::Status st = encoder.EncodeToBuffer(&buffer);
   if (!st.ok()) return Status(ErrorCode::kUnsupported, "Draco encoder: " + st.error_msg_string());
