@@ -78,6 +78,9 @@ class Optimizer {
   // Empty when every attribute is affine over the plane; else the name of one that is not.
   std::string CheckAffine(RegionWork& w);
   void ComputeRemovable();
+  // Whether boundary position `i` (pool index) of `w` lies straight between its two
+  // boundary neighbours.
+  bool Through(const RegionWork& w, std::size_t i) const;
   void Triangulate(RegionWork& w);
   std::uint64_t LowerBound(const RegionWork& w, std::uint64_t* signature) const;
   void Apply();
@@ -201,6 +204,14 @@ void Optimizer::Prepare(RegionWork& w) {
       static_cast<std::size_t>(std::unique(keys_.begin(), keys_.end()) - keys_.begin());
   w.chi = static_cast<std::int64_t>(w.count) - static_cast<std::int64_t>(edges) +
           static_cast<std::int64_t>(w.records->size());
+  // The affine-attribute check, for regions with a vertex that could go (inside, or straight
+  // on the boundary): the others are at their lower bound already (every vertex a corner of
+  // the boundary), and whether they fail changes nothing for their neighbours, whose shared
+  // vertices such a region pins anyway.
+  bool candidate = false;
+  for (std::size_t i = w.first; i < w.first + w.count && !candidate; ++i)
+    candidate = (info_[i].in_count == 0 && info_[i].out_count == 0) || Through(w, i);
+  if (!candidate) return;
   std::string attribute = CheckAffine(w);
   if (!attribute.empty())
     return Fail(w, attribute + " is not an affine function of position over the plane");
@@ -268,10 +279,19 @@ std::string Optimizer::CheckAffine(RegionWork& w) {
   return {};
 }
 
+bool Optimizer::Through(const RegionWork& w, std::size_t i) const {
+  const BoundaryInfo& info = info_[i];
+  if (info.in_count != 1 || info.out_count != 1) return false;
+  const auto& P = rec_.positions;
+  Point2 u = Project(P[info.from], w.axis), m = Project(P[positions_[i]], w.axis),
+         v = Project(P[info.to], w.axis);
+  return Orient2D(u, m, v) == 0 && (((u.x < m.x && m.x < v.x) || (v.x < m.x && m.x < u.x)) ||
+                                    ((u.y < m.y && m.y < v.y) || (v.y < m.y && m.y < u.y)));
+}
+
 void Optimizer::ComputeRemovable() {
   std::fill(incident_active_.begin(), incident_active_.end(), 0);
   std::fill(blocked_.begin(), blocked_.end(), 0);
-  const auto& P = rec_.positions;
   for (const RegionWork& w : work_) {
     if (w.failed) continue;
     const TriangleRecordSet& set = rec_.submeshes[w.submesh];
@@ -281,15 +301,7 @@ void Optimizer::ComputeRemovable() {
       const BoundaryInfo& info = info_[i];
       if (info.in_count == 0 && info.out_count == 0) continue;
       const std::uint32_t p = positions_[i];
-      bool through = info.in_count == 1 && info.out_count == 1;
-      if (through) {
-        Point2 u = Project(P[info.from], w.axis), m = Project(P[p], w.axis),
-               v = Project(P[info.to], w.axis);
-        through =
-            Orient2D(u, m, v) == 0 && (((u.x < m.x && m.x < v.x) || (v.x < m.x && m.x < u.x)) ||
-                                       ((u.y < m.y && m.y < v.y) || (v.y < m.y && m.y < u.y)));
-      }
-      if (!through) blocked_[p] = 1;
+      if (!Through(w, i)) blocked_[p] = 1;
     }
   }
   for (std::size_t p = 0; p < removable_.size(); ++p)
@@ -538,28 +550,27 @@ void Optimizer::Apply() {
 // Removes the vertices the merge left unused (those unused before stay) and remaps every
 // reference: indices, bone assignments, poses, morph keyframes, generated LOD levels.
 void Optimizer::Compact() {
-  auto box = [&](double lo[3], double hi[3], double& radius) {
+  // Bounds of the welded positions that some vertex still has (every position of a
+  // geometry the records cover is one of them).
+  std::vector<std::uint8_t> alive(rec_.positions.size(), 0);
+  auto box = [&](double lo[3], double hi[3], double& radius, bool only_alive) {
     for (int k = 0; k < 3; ++k) {
       lo[k] = INFINITY;
       hi[k] = -INFINITY;
     }
     radius = 0;
-    for (std::size_t t = 0; t <= asset_.submeshes.size(); ++t) {
-      const model::VertexData* vd = asset_.TargetGeometry(static_cast<std::uint16_t>(t));
-      const model::VertexElement* pos = vd ? vd->FindElement(model::kPosition) : nullptr;
-      if (!pos || !rec_.geometries[t].present) continue;
-      for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
-        std::array<double, 4> p = model::DecodeElement(pos->type, vd->ElementBytes(*pos, v));
-        for (int k = 0; k < 3; ++k) {
-          lo[k] = std::min(lo[k], p[k]);
-          hi[k] = std::max(hi[k], p[k]);
-        }
-        radius = std::max(radius, std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]));
+    for (std::size_t i = 0; i < rec_.positions.size(); ++i) {
+      if (only_alive && !alive[i]) continue;
+      const Vec3& p = rec_.positions[i];
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], p[k]);
+        hi[k] = std::max(hi[k], p[k]);
       }
+      radius = std::max(radius, std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]));
     }
   };
   double lo0[3], hi0[3], r0;
-  box(lo0, hi0, r0);
+  box(lo0, hi0, r0, false);
   bool drop_lod = false;
   for (std::size_t t = 0; t <= asset_.submeshes.size(); ++t) {
     model::VertexData* vd =
@@ -588,6 +599,8 @@ void Optimizer::Compact() {
       bool removed = used_before[v] && !used_after[v];
       remap[v] = removed ? 0xFFFFFFFFu : kept++;
     }
+    for (std::uint32_t v = 0; v < vd->vertex_count; ++v)
+      if (remap[v] != 0xFFFFFFFFu) alive[rec_.geometries[t].position[v]] = 1;
     if (kept == vd->vertex_count) continue;
     for (model::VertexBuffer& b : vd->buffers) {
       std::vector<std::uint8_t> data(std::size_t{kept} * b.vertex_size);
@@ -656,7 +669,7 @@ void Optimizer::Compact() {
     diag_.Warn("lod", "generated LOD levels dropped: they used vertices the optimizer removed");
   }
   double lo1[3], hi1[3], r1;
-  box(lo1, hi1, r1);
+  box(lo1, hi1, r1, true);
   bool same = r0 == r1;
   for (int k = 0; k < 3; ++k) same = same && lo0[k] == lo1[k] && hi0[k] == hi1[k];
   if (asset_.bounds && !same) {

@@ -202,9 +202,28 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
         g.skin[v] = it->second;
       }
     }
+    // Direct access to each element (the buffers were checked complete above).
+    struct Column {
+      const std::uint8_t* base;
+      std::size_t stride, size;
+      const std::uint8_t* at(std::uint32_t v) const { return base + stride * v; }
+    };
+    auto column = [&](const model::VertexElement& e) {
+      const model::VertexBuffer* b = vd->FindBuffer(e.source);
+      return Column{b->data.data() + e.offset, b->vertex_size, model::TypeInfo(e.type).size};
+    };
+    const Column pc = column(*pos);
     out.positions.reserve(out.positions.size() + vd->vertex_count);
     for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
-      std::array<double, 4> p = model::DecodeElement(pos->type, vd->ElementBytes(*pos, v));
+      std::array<double, 3> p;
+      if (pos->type == model::kFloat3) {
+        float f[3];
+        std::memcpy(f, pc.at(v), sizeof f);
+        p = {f[0], f[1], f[2]};
+      } else {
+        const std::array<double, 4> d = model::DecodeElement(pos->type, pc.at(v));
+        p = {d[0], d[1], d[2]};
+      }
       const std::uint64_t bx = Bits(p[0]), by = Bits(p[1]), bz = Bits(p[2]);
       const std::uint32_t id = welded.FindOrInsert(
           bx ^ Mix(by ^ Mix(bz)), static_cast<std::uint32_t>(out.positions.size()),
@@ -217,14 +236,14 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     }
     // Attribute classes: equal bytes of every element but the position, and equal skins,
     // share an id.
-    std::vector<const model::VertexElement*> others;
+    std::vector<Column> others;
     for (const model::VertexElement& e : vd->elements)
-      if (&e != pos) others.push_back(&e);
+      if (&e != pos) others.push_back(column(e));
     auto hash_of = [&](std::uint32_t v) {
       std::uint64_t h = g.skin[v];
-      for (const model::VertexElement* e : others) {
-        const std::uint8_t* b = vd->ElementBytes(*e, v);
-        const std::size_t size = model::TypeInfo(e->type).size;
+      for (const Column& e : others) {
+        const std::uint8_t* b = e.at(v);
+        const std::size_t size = e.size;
         std::size_t i = 0;
         for (; i + 4 <= size; i += 4) {
           std::uint32_t w;
@@ -237,10 +256,8 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     };
     auto equal = [&](std::uint32_t x, std::uint32_t y) {
       if (g.skin[x] != g.skin[y]) return false;
-      for (const model::VertexElement* e : others)
-        if (std::memcmp(vd->ElementBytes(*e, x), vd->ElementBytes(*e, y),
-                        model::TypeInfo(e->type).size) != 0)
-          return false;
+      for (const Column& e : others)
+        if (std::memcmp(e.at(x), e.at(y), e.size) != 0) return false;
       return true;
     };
     IdTable table(vd->vertex_count);
