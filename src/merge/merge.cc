@@ -401,6 +401,17 @@ Result<MergeReport> Optimizer::Run() {
   incident_active_.assign(np, 0);
   blocked_.assign(np, 0);
   removable_.assign(np, 0);
+  // Reserved, not touched: no page is faulted in beyond what is written.
+  std::size_t regions = 0, region_records = 0;
+  for (const TriangleRecordSet& set : rec_.submeshes) {
+    regions += set.regions.size();
+    region_records += set.group2.size();
+  }
+  work_.reserve(regions);
+  positions_.reserve(3 * region_records);
+  vertices_.reserve(3 * region_records);
+  info_.reserve(3 * region_records);
+  boundary_.reserve(3 * region_records);
   // Every triangle of every submesh counts, whatever its operation.
   for (std::uint32_t s = 0; s < asset_.submeshes.size(); ++s) {
     const model::SubMesh& sm = asset_.submeshes[s];
@@ -602,18 +613,18 @@ void Optimizer::Compact() {
     for (std::uint32_t v = 0; v < vd->vertex_count; ++v)
       if (remap[v] != 0xFFFFFFFFu) alive[rec_.geometries[t].position[v]] = 1;
     if (kept == vd->vertex_count) continue;
+    // In place: kept vertices only move down (remap[v] <= v), bytes beyond the vertices (if
+    // any) follow them as stored.
     for (model::VertexBuffer& b : vd->buffers) {
-      std::vector<std::uint8_t> data(std::size_t{kept} * b.vertex_size);
+      std::uint8_t* data = b.data.data();
+      const std::size_t size = b.vertex_size;
       for (std::uint32_t v = 0; v < vd->vertex_count; ++v)
-        if (remap[v] != 0xFFFFFFFFu)
-          std::memcpy(data.data() + std::size_t{remap[v]} * b.vertex_size,
-                      b.data.data() + std::size_t{v} * b.vertex_size, b.vertex_size);
-      // Bytes beyond the vertices (if any) are kept as stored.
-      data.insert(data.end(),
-                  b.data.begin() +
-                      static_cast<std::ptrdiff_t>(std::size_t{vd->vertex_count} * b.vertex_size),
-                  b.data.end());
-      b.data = std::move(data);
+        if (remap[v] != 0xFFFFFFFFu && remap[v] != v)
+          std::memmove(data + std::size_t{remap[v]} * size, data + std::size_t{v} * size, size);
+      const std::size_t tail = b.data.size() - std::size_t{vd->vertex_count} * size;
+      std::memmove(data + std::size_t{kept} * size, data + std::size_t{vd->vertex_count} * size,
+                   tail);
+      b.data.resize(std::size_t{kept} * size + tail);
     }
     const std::uint32_t old_count = vd->vertex_count;
     vd->vertex_count = kept;

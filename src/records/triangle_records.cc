@@ -35,7 +35,7 @@ class IdTable {
  public:
   explicit IdTable(std::size_t n) {
     std::size_t cap = 16;
-    while (cap < 2 * n) cap <<= 1;
+    while (cap < n + n / 2) cap <<= 1;  // load at most 2/3
     slots_.assign(cap, kEmpty);
     mask_ = cap - 1;
   }
@@ -165,6 +165,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     if (const model::VertexData* vd = asset.TargetGeometry(static_cast<std::uint16_t>(t)))
       all_vertices += vd->vertex_count;
   IdTable welded(all_vertices);
+  out.positions.reserve(all_vertices);  // reserved pages cost nothing until written
   std::uint32_t classes = 0;
   std::map<std::vector<std::pair<std::uint16_t, std::uint32_t>>, std::uint32_t> skins;
   out.geometries.resize(asset.submeshes.size() + 1);
@@ -213,7 +214,6 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       return Column{b->data.data() + e.offset, b->vertex_size, model::TypeInfo(e.type).size};
     };
     const Column pc = column(*pos);
-    out.positions.reserve(out.positions.size() + vd->vertex_count);
     for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
       std::array<double, 3> p;
       if (pos->type == model::kFloat3) {
@@ -318,21 +318,20 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     // Edge matching: each record edge listed under its lower position (counting sort), then
     // within each list the edges with the same other end. Exactly two, in opposite
     // directions, of two records: neighbours.
+    // (start[p] ends as the first entry of position p's list, start[p + 1] one past its last.)
+    auto lower = [&](std::uint32_t r, std::uint32_t e) {
+      return std::min(set.records[r].position[e], set.records[r].position[(e + 1) % 3]);
+    };
     std::vector<std::uint32_t> start(out.positions.size() + 1, 0);
     for (std::uint32_t r = 0; r < n; ++r)
       if (set.records[r].eligible)
-        for (std::uint32_t e = 0; e < 3; ++e)
-          ++start[std::min(set.records[r].position[e], set.records[r].position[(e + 1) % 3]) + 1];
-    for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+        for (std::uint32_t e = 0; e < 3; ++e) ++start[lower(r, e)];
+    for (std::size_t i = 1; i + 1 < start.size(); ++i) start[i] += start[i - 1];
+    if (start.size() > 1) start.back() = start[start.size() - 2];
     std::vector<std::uint32_t> edges(start.back());
-    {
-      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-      for (std::uint32_t r = 0; r < n; ++r)
-        if (set.records[r].eligible)
-          for (std::uint32_t e = 0; e < 3; ++e)
-            edges[fill[std::min(set.records[r].position[e],
-                                set.records[r].position[(e + 1) % 3])]++] = 3 * r + e;
-    }
+    for (std::uint32_t r = static_cast<std::uint32_t>(n); r-- > 0;)
+      if (set.records[r].eligible)
+        for (std::uint32_t e = 3; e-- > 0;) edges[--start[lower(r, e)]] = 3 * r + e;
     auto other_end = [&](std::uint32_t x) {
       const TriangleRecord& rx = set.records[x / 3];
       return std::max(rx.position[x % 3], rx.position[(x % 3 + 1) % 3]);
@@ -472,6 +471,12 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     }
     std::vector<std::uint32_t> size(n, 0);
     for (std::uint32_t r = 0; r < n; ++r) ++size[root[r]];
+    {
+      std::size_t in_regions = 0;
+      for (std::uint32_t r = 0; r < n; ++r) in_regions += size[root[r]] >= 2;
+      set.group1.reserve(n - in_regions);
+      set.group2.reserve(in_regions);
+    }
     std::vector<std::int32_t> region_of_root(n, -1);
     for (std::uint32_t r = 0; r < n; ++r) {
       std::uint32_t rt = root[r];
@@ -481,7 +486,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       }
       if (region_of_root[rt] < 0) {
         region_of_root[rt] = static_cast<std::int32_t>(set.regions.size());
-        set.regions.emplace_back();
+        set.regions.emplace_back().reserve(size[rt]);
       }
       set.records[r].region = region_of_root[rt];
       set.regions[region_of_root[rt]].push_back(r);
