@@ -16,6 +16,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #pragma GCC diagnostic pop
 
+#include <cmath>
 #include <exception>
 #include <list>
 
@@ -58,13 +59,39 @@ void MarkDomains(Cdt& cdt, Cdt::Face_handle start, int level, std::list<Cdt::Edg
 
 }  // namespace
 
+// Both predicates first evaluate the determinant in doubles and trust its sign when it
+// exceeds Shewchuk's forward error bound for that evaluation (errboundA of "Adaptive
+// Precision Floating-Point Arithmetic and Fast Robust Geometric Predicates", 1997, which
+// covers the rounding of the differences too); otherwise, and for anything tiny enough to
+// underflow, CGAL's exact predicate decides.
+constexpr double kEpsilon = 0x1p-53;
+constexpr double kOrient2DBound = (3.0 + 16.0 * kEpsilon) * kEpsilon;
+constexpr double kOrient3DBound = (7.0 + 56.0 * kEpsilon) * kEpsilon;
+constexpr double kTiny = 1e-290;
+
 int Orient2D(const Point2& a, const Point2& b, const Point2& c) {
+  const double left = (a.x - c.x) * (b.y - c.y), right = (a.y - c.y) * (b.x - c.x);
+  const double det = left - right;
+  const double bound = kOrient2DBound * (std::fabs(left) + std::fabs(right));
+  if (std::fabs(det) > bound && std::fabs(det) > kTiny) return det > 0 ? 1 : -1;
   return static_cast<int>(
       CGAL::orientation(K::Point_2(a.x, a.y), K::Point_2(b.x, b.y), K::Point_2(c.x, c.y)));
 }
 
 int Orient3D(const std::array<double, 3>& a, const std::array<double, 3>& b,
              const std::array<double, 3>& c, const std::array<double, 3>& d) {
+  // CGAL's sign: the determinant of (b - a, c - a, d - a).
+  const double adx = b[0] - a[0], ady = b[1] - a[1], adz = b[2] - a[2];
+  const double bdx = c[0] - a[0], bdy = c[1] - a[1], bdz = c[2] - a[2];
+  const double cdx = d[0] - a[0], cdy = d[1] - a[1], cdz = d[2] - a[2];
+  const double bc1 = bdx * cdy, bc2 = cdx * bdy, ca1 = cdx * ady, ca2 = adx * cdy, ab1 = adx * bdy,
+               ab2 = bdx * ady;
+  const double det = adz * (bc1 - bc2) + bdz * (ca1 - ca2) + cdz * (ab1 - ab2);
+  const double permanent = (std::fabs(bc1) + std::fabs(bc2)) * std::fabs(adz) +
+                           (std::fabs(ca1) + std::fabs(ca2)) * std::fabs(bdz) +
+                           (std::fabs(ab1) + std::fabs(ab2)) * std::fabs(cdz);
+  if (std::fabs(det) > kOrient3DBound * permanent && std::fabs(det) > kTiny)
+    return det > 0 ? 1 : -1;
   return static_cast<int>(
       CGAL::orientation(K::Point_3(a[0], a[1], a[2]), K::Point_3(b[0], b[1], b[2]),
                         K::Point_3(c[0], c[1], c[2]), K::Point_3(d[0], d[1], d[2])));
