@@ -350,11 +350,13 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
         }
       };
       if (count <= 16) {
+        std::uint32_t ends[16];
+        for (std::size_t i = 0; i < count; ++i) ends[i] = other_end(b[i]);
         for (std::size_t i = 0; i < count; ++i) {
-          const std::uint32_t oi = other_end(b[i]);
+          const std::uint32_t oi = ends[i];
           std::uint32_t partner = 0, same = 0;
           for (std::size_t j = 0; j < count; ++j)
-            if (j != i && other_end(b[j]) == oi) {
+            if (j != i && ends[j] == oi) {
               ++same;
               partner = b[j];
             }
@@ -390,10 +392,10 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
         const TriangleRecord& ry = set.records[y / 3];
         std::uint32_t f = y % 3;
         // Attributes continuous: same class at both ends (x's corner e sits where y's f+1).
+        // The class includes the skin, and a record's corners share one: same skin too.
         bool ok =
             g.attributes[rx.vertex[e]] == g.attributes[ry.vertex[(f + 1) % 3]] &&
             g.attributes[rx.vertex[(e + 1) % 3]] == g.attributes[ry.vertex[f]] &&
-            g.skin[rx.vertex[0]] == g.skin[ry.vertex[0]] &&
             // 3DS smoothing groups: one mask per face, so a region keeps one.
             (sm.smoothing_groups.empty() || sm.smoothing_groups[r] == sm.smoothing_groups[y / 3]);
         if (ok) {
