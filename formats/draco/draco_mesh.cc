@@ -499,9 +499,9 @@ std::uint64_t PrepareForEncoding(draco::Mesh& mesh, Quantization& q) {
   if (position == nullptr) return 0;
 
   // Per float attribute: its values that quantize to the same integers (Draco's own
-  // transforms, with the parameters SetQuantization gives the encoder) become one value.
-  // Position values only where no face has two corners in one class: Draco builds
-  // connectivity on position values and would drop such a face.
+  // transforms, with the parameters SetQuantization gives the encoder) become one value at
+  // the cell's centre. Position values only where no face has two corners in one class:
+  // Draco builds connectivity on position values and would drop such a face.
   bool changed = false;
   for (int i = 0; i < mesh.num_attributes(); ++i) {
     draco::PointAttribute& a = *mesh.attribute(i);

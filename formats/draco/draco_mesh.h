@@ -88,10 +88,11 @@ void SetQuantization(draco::ExpertEncoder& encoder, const draco::Mesh& mesh, con
 
 // Merges equal attribute values and equal points (lossless): Draco builds connectivity on
 // position values, so seams with distinct UVs or normals would otherwise cut the mesh apart.
-// Then merges points whose every attribute quantizes to the same integers under `q` (their
-// decoded values are the same whether merged or not), except where merging would give a face
-// two corners at one quantized position. Returns the faces with two corners at one position
-// (before quantization), which Draco's encoder drops.
+// Then, per float attribute, merges the values that quantize to the same integers under `q`
+// into one, moved to its cell's centre (the decoded values are the same whether merged or
+// not), and the points that became equal; position values are not merged where a face would
+// get two corners at one position. Fills `q.boxes`. Returns the faces with two corners at one
+// position (before quantization), which Draco's encoder drops.
 std::uint64_t PrepareForEncoding(draco::Mesh& mesh, Quantization& q);
 std::string DegenerateMessage(std::uint64_t faces);
 
