@@ -311,6 +311,10 @@ TEST(XmlErrors, WrongInputGivesTheLine) {
        Replace(good, R"(<texcoord u="1" v="1"/>)", R"(<texcoord u="1"/>)"),
        LineOf(good, R"(<texcoord u="1" v="1"/>)")},
       {"not a mesh", "<?xml version=\"1.0\"?>\n<skeleton/>\n", 2},
+      // A stray end tag among the faces (found by fuzz_ogre_xml: parsed alone, a batch ended
+      // there without an error).
+      {"stray end tag", Replace(good, "<!-- a comment between faces -->", "</vertex>"),
+       LineOf(good, "<faces>")},
       // NUL bytes between vertices (found by fuzz_ogre_xml: tinyxml2 alone stops at them).
       {"NUL bytes",
        Replace(good, "<vertex><position x=\"1\" y=\"0\"",

@@ -155,6 +155,7 @@ class XmlReader {
   tinyxml2::XMLDocument doc_;
   std::optional<BulkSplit> bulk_;
   tinyxml2::XMLDocument batch_doc_;  // reused for every batch
+  std::string batch_text_;           // a batch inside its container's tags
   int batch_line_ = 1;
   bool ours_ = false;
   std::string prefix_;
@@ -276,16 +277,20 @@ Status XmlReader::ForEachChild(const XMLElement* container, const char* child,
   }
   for (const BulkBatch& b : c->batches) {
     batch_line_ = b.line;
-    const tinyxml2::XMLError parsed =
-        batch_doc_.Parse(reinterpret_cast<const char*>(bytes_.data()) + b.begin, b.end - b.begin);
-    if (parsed == tinyxml2::XML_ERROR_EMPTY_DOCUMENT) continue;  // whitespace, comments only
+    // Inside its container, as in the whole document: at a document's top level tinyxml2
+    // stops without an error at a stray end tag (fuzz_ogre_xml found "</vertex>" in <faces>).
+    // The container's tags add no newline, so line numbers stay right.
+    batch_text_.assign("<").append(c->container).append(">");
+    batch_text_.append(reinterpret_cast<const char*>(bytes_.data()) + b.begin, b.end - b.begin);
+    batch_text_.append("</").append(c->container).append(">");
+    const tinyxml2::XMLError parsed = batch_doc_.Parse(batch_text_.data(), batch_text_.size());
     if (parsed != tinyxml2::XML_SUCCESS) {
       std::string what = batch_doc_.ErrorStr() ? batch_doc_.ErrorStr() : "malformed XML";
       // tinyxml2 names its own (batch) line in the text; the location is the document's.
       return InvalidInput("malformed XML in a batch: " + what,
                           "line " + std::to_string(batch_doc_.ErrorLineNum() + b.line - 1));
     }
-    for (const XMLElement* e = batch_doc_.FirstChildElement(child); e;
+    for (const XMLElement* e = batch_doc_.RootElement()->FirstChildElement(child); e;
          e = e->NextSiblingElement(child))
       RETURN_IF_ERROR(fn(e));
   }
