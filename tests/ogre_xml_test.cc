@@ -320,6 +320,12 @@ TEST(XmlErrors, WrongInputGivesTheLine) {
        Replace(good, "<vertex><position x=\"1\" y=\"0\"",
                std::string(5, '\0') + "<vertex><position x=\"1\" y=\"0\""),
        LineOf(good, "<vertex><position x=\"1\" y=\"0\"")},
+      // Malformed XML in a second <faces>, which the reader does not read (found by
+      // fuzz_ogre_xml: batched, that content was never parsed).
+      {"malformed face in a second <faces>",
+       Replace(good, "</faces>\n      <geometry",
+               "</faces>\n<faces><face v1=\"0\" v1=\"1\"/></faces>\n      <geometry"),
+       LineOf(good, "</faces>\n      <geometry") + 1},
       {"empty document", "", 0},
   };
   // Whole-document parsing, and the batched parsing of big documents forced onto this small

@@ -49,7 +49,11 @@ run_fuzzer() {  # name seed-folder
       -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -artifact_prefix="$work/" \
       "$work" "$2" >"$work/log" 2>&1; then
     tail -50 "$work/log"
-    echo "fuzzer $1 failed; crashing inputs:"; ls "$work"/crash-* "$work"/timeout-* 2>/dev/null || true
+    echo "fuzzer $1 failed; crashing inputs (base64, so that a CI log reproduces them):"
+    for f in "$work"/crash-* "$work"/timeout-* "$work"/oom-* "$work"/leak-*; do
+      [ -e "$f" ] || continue
+      echo "$f ($(stat -c %s "$f") bytes):"; head -c 65536 "$f" | base64 -w 100
+    done
     return 1
   fi
   grep -E "^(Done|stat::number_of_executed_units)" "$work/log" | sed "s/^/$1: /"

@@ -103,6 +103,10 @@ class XmlReader {
   // `fn` lives until `fn` returns).
   Status ForEachChild(const XMLElement* container, const char* child,
                       const std::function<Status(const XMLElement*)>& fn);
+  // Parses batch `b` of chunk `c` into batch_doc_, inside the chunk's container tags.
+  Status ParseBatch(const BulkChunk& c, const BulkBatch& b);
+  // Parses the chunks no ForEachChild visited: their XML must be well-formed all the same.
+  Status ParseUnreadChunks();
   std::string Ns(const char* local) const { return prefix_ + local; }
   const XMLElement* Child(const XMLElement* e, const char* name) const {
     return e->FirstChildElement(name);
@@ -156,6 +160,7 @@ class XmlReader {
   std::optional<BulkSplit> bulk_;
   tinyxml2::XMLDocument batch_doc_;  // reused for every batch
   std::string batch_text_;           // a batch inside its container's tags
+  std::vector<bool> parsed_chunks_;  // per chunk of bulk_: visited by ForEachChild
   int batch_line_ = 1;
   bool ours_ = false;
   std::string prefix_;
@@ -275,25 +280,39 @@ Status XmlReader::ForEachChild(const XMLElement* container, const char* child,
       RETURN_IF_ERROR(fn(e));
     return Status::Ok();
   }
+  parsed_chunks_[static_cast<std::size_t>(c - bulk_->chunks.data())] = true;
   for (const BulkBatch& b : c->batches) {
-    batch_line_ = b.line;
-    // Inside its container, as in the whole document: at a document's top level tinyxml2
-    // stops without an error at a stray end tag (fuzz_ogre_xml found "</vertex>" in <faces>).
-    // The container's tags add no newline, so line numbers stay right.
-    batch_text_.assign("<").append(c->container).append(">");
-    batch_text_.append(reinterpret_cast<const char*>(bytes_.data()) + b.begin, b.end - b.begin);
-    batch_text_.append("</").append(c->container).append(">");
-    const tinyxml2::XMLError parsed = batch_doc_.Parse(batch_text_.data(), batch_text_.size());
-    if (parsed != tinyxml2::XML_SUCCESS) {
-      std::string what = batch_doc_.ErrorStr() ? batch_doc_.ErrorStr() : "malformed XML";
-      // tinyxml2 names its own (batch) line in the text; the location is the document's.
-      return InvalidInput("malformed XML in a batch: " + what,
-                          "line " + std::to_string(batch_doc_.ErrorLineNum() + b.line - 1));
-    }
+    RETURN_IF_ERROR(ParseBatch(*c, b));
     for (const XMLElement* e = batch_doc_.RootElement()->FirstChildElement(child); e;
          e = e->NextSiblingElement(child))
       RETURN_IF_ERROR(fn(e));
   }
+  batch_doc_.Clear();
+  return Status::Ok();
+}
+
+Status XmlReader::ParseBatch(const BulkChunk& c, const BulkBatch& b) {
+  batch_line_ = b.line;
+  // Inside its container, as in the whole document: at a document's top level tinyxml2
+  // stops without an error at a stray end tag (fuzz_ogre_xml found "</vertex>" in <faces>).
+  // The container's tags add no newline, so line numbers stay right.
+  batch_text_.assign("<").append(c.container).append(">");
+  batch_text_.append(reinterpret_cast<const char*>(bytes_.data()) + b.begin, b.end - b.begin);
+  batch_text_.append("</").append(c.container).append(">");
+  if (batch_doc_.Parse(batch_text_.data(), batch_text_.size()) == tinyxml2::XML_SUCCESS)
+    return Status::Ok();
+  std::string what = batch_doc_.ErrorStr() ? batch_doc_.ErrorStr() : "malformed XML";
+  // tinyxml2 names its own (batch) line in the text; the location is the document's.
+  return InvalidInput("malformed XML in a batch: " + what,
+                      "line " + std::to_string(batch_doc_.ErrorLineNum() + b.line - 1));
+}
+
+Status XmlReader::ParseUnreadChunks() {
+  if (!bulk_) return Status::Ok();
+  for (std::size_t i = 0; i < bulk_->chunks.size(); ++i)
+    if (!parsed_chunks_[i])
+      for (const BulkBatch& b : bulk_->chunks[i].batches)
+        RETURN_IF_ERROR(ParseBatch(bulk_->chunks[i], b));
   batch_doc_.Clear();
   return Status::Ok();
 }
@@ -308,6 +327,7 @@ Result<model::Asset> XmlReader::Run() {
                         "line " + std::to_string(line));
   }
   if (options_.bulk) bulk_ = SplitBulk(bytes_, options_.bulk_min_bytes, options_.bulk_batch_bytes);
+  if (bulk_) parsed_chunks_.assign(bulk_->chunks.size(), false);
   const char* text = bulk_ ? bulk_->skeleton.data() : reinterpret_cast<const char*>(bytes_.data());
   const std::size_t size = bulk_ ? bulk_->skeleton.size() : bytes_.size();
   if (doc_.Parse(text, size) != tinyxml2::XML_SUCCESS) {
@@ -393,6 +413,9 @@ Result<model::Asset> XmlReader::Run() {
     }
   }
   RETURN_IF_ERROR(ReadExtras(root));
+  // Whole-document parsing rejects malformed XML anywhere, also in a <faces> or
+  // <vertexbuffer> the reader does not visit (fuzz_ogre_xml found a second <faces>).
+  RETURN_IF_ERROR(ParseUnreadChunks());
   if (!ours_ || !NsChild(root, "bounds")) ComputeBounds();
   return std::move(asset_);
 }
@@ -474,8 +497,6 @@ Status XmlReader::ReadGeometry(const XMLElement* g, model::VertexData& vd) {
                              " does not fit the stride " + std::to_string(b.vertex_size));
       els.push_back(&e);
     }
-    // Count first, so the buffer is allocated once and a wrong vertexcount is an error
-    // before anything is decoded.
     // Count first, so the buffer is allocated once and a wrong vertexcount is an error
     // before anything is decoded. Batched, the count comes with the decoding, and a
     // vertexcount that the content cannot hold (a <vertex/> takes 9 bytes) is not allocated.
