@@ -7,6 +7,9 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
+#include <optional>
+#include <tuple>
 #include <unordered_map>
 
 #include "draco/attributes/attribute_octahedron_transform.h"
@@ -443,29 +446,191 @@ Result<model::SubMesh> FromDracoMesh(const draco::Mesh& mesh, VOrigin v_origin, 
 
 namespace {
 
-bool Quantized(const draco::PointAttribute& a) {
+// How the encoder quantizes one attribute: Draco's transform and its parameters.
+struct Grid {
+  enum Kind { kNone, kBox, kOctahedron } kind = kNone;
+  int bits = 0;
+  std::vector<float> min;  // kBox: the box's minimum per component
+  float range = 1;         // kBox: its extent
+
+  std::unique_ptr<draco::AttributeTransform> Transform() const {
+    if (kind == kOctahedron) {
+      auto t = std::make_unique<draco::AttributeOctahedronTransform>();
+      t->SetParameters(bits);
+      return t;
+    }
+    auto t = std::make_unique<draco::AttributeQuantizationTransform>();
+    t->SetParameters(bits, min.data(), static_cast<int>(min.size()), range);
+    return t;
+  }
+};
+
+bool FloatNonPosition(const draco::PointAttribute& a) {
   return a.data_type() == draco::DT_FLOAT32 && a.attribute_type() != GeometryAttribute::POSITION;
 }
 
-int QuantizationBits(const draco::PointAttribute& a, const Quantization& q) {
-  switch (a.attribute_type()) {
-    case GeometryAttribute::NORMAL:
-      return q.normal_bits;
-    case GeometryAttribute::TEX_COORD:
-      return q.texcoord_bits;
-    default:
-      return q.other_bits;
-  }
+// The box of a float attribute other than position and normal, as Draco computes it.
+std::pair<std::vector<float>, float> BoxOf(const draco::PointAttribute& a, int bits) {
+  draco::AttributeQuantizationTransform t;
+  if (!t.ComputeParameters(a, bits))  // non-finite values: a unit box, as Draco would fail
+    return {std::vector<float>(static_cast<std::size_t>(a.num_components()), 0.f), 1.f};
+  return {t.min_values(), t.range()};
 }
 
-// The box of a float attribute other than position and normal, as Draco computes it.
-draco::AttributeQuantizationTransform BoxOf(const draco::PointAttribute& a, int bits) {
-  draco::AttributeQuantizationTransform t;
-  if (!t.ComputeParameters(a, bits)) {  // non-finite values: a unit box, as Draco would fail
-    std::vector<float> zero(static_cast<std::size_t>(a.num_components()), 0.f);
-    t.SetParameters(bits, zero.data(), a.num_components(), 1.f);
+// The grid of attribute `id` of a mesh under `q`: positions on the scene grid, float normals
+// octahedral, other float attributes on their box in `q.boxes` (computed from the values
+// when absent); kNone for attributes Draco stores as they are.
+Grid GridOf(const draco::PointAttribute& a, int id, const Quantization& q) {
+  Grid g;
+  if (a.attribute_type() == GeometryAttribute::POSITION) {
+    g.kind = Grid::kBox;
+    g.bits = q.position_bits;
+    g.min.assign(q.position_origin, q.position_origin + 3);
+    g.range = q.position_range;
+  } else if (!FloatNonPosition(a)) {
+  } else if (a.attribute_type() == GeometryAttribute::NORMAL) {
+    g.kind = Grid::kOctahedron;
+    g.bits = q.normal_bits;
+  } else {
+    g.kind = Grid::kBox;
+    g.bits = a.attribute_type() == GeometryAttribute::TEX_COORD ? q.texcoord_bits : q.other_bits;
+    auto box = q.boxes.find(id);
+    std::tie(g.min, g.range) = box != q.boxes.end() ? box->second : BoxOf(a, g.bits);
   }
-  return t;
+  return g;
+}
+
+// The used values of an attribute and the integers each quantizes to.
+struct Cells {
+  std::size_t comps = 0;                     // integers per value
+  std::vector<draco::PointIndex> sample;     // one point per used value
+  std::vector<std::uint32_t> sampled_value;  // its value
+  std::vector<std::int32_t> key;             // per value (unused values: zeros)
+  std::vector<std::uint32_t> order;          // used values, sorted by key, then index
+  const std::int32_t* KeyOf(std::uint32_t v) const { return key.data() + v * comps; }
+};
+
+std::optional<Cells> CellsOf(const draco::PointAttribute& a, std::uint32_t points,
+                             draco::AttributeTransform& t) {
+  Cells c;
+  const std::size_t values = a.size();
+  std::vector<std::uint8_t> used(values, 0);
+  for (std::uint32_t p = 0; p < points; ++p) {
+    const std::uint32_t v = a.mapped_index(draco::PointIndex(p)).value();
+    if (used[v]) continue;
+    used[v] = 1;
+    c.sample.push_back(draco::PointIndex(p));
+    c.sampled_value.push_back(v);
+  }
+  // Point ids given explicitly: without them the transform's loop runs over points or values
+  // depending on Draco's version.
+  std::unique_ptr<draco::PointAttribute> portable =
+      t.InitTransformedAttribute(a, static_cast<int>(c.sample.size()));
+  if (!t.TransformAttribute(a, c.sample, portable.get())) return std::nullopt;
+  c.comps = static_cast<std::size_t>(portable->num_components());
+  const auto* ints =
+      reinterpret_cast<const std::int32_t*>(portable->GetAddress(draco::AttributeValueIndex(0)));
+  c.key.assign(values * c.comps, 0);
+  for (std::size_t k = 0; k < c.sample.size(); ++k)
+    std::copy(ints + k * c.comps, ints + (k + 1) * c.comps,
+              c.key.begin() + static_cast<std::ptrdiff_t>(c.sampled_value[k] * c.comps));
+  for (std::uint32_t v = 0; v < values; ++v)
+    if (used[v]) c.order.push_back(v);
+  std::sort(c.order.begin(), c.order.end(), [&](std::uint32_t x, std::uint32_t y) {
+    const int d = std::memcmp(c.KeyOf(x), c.KeyOf(y), c.comps * sizeof(std::int32_t));
+    return d != 0 ? d < 0 : x < y;
+  });
+  return c;
+}
+
+// Per used value, the value it becomes: the first of its cell's class, except where a face
+// would get two corners in one class (`faces_apart`, for positions: Draco would drop the
+// face), whose values stay themselves.
+std::vector<std::uint32_t> CanonicalValues(const draco::Mesh& mesh, const draco::PointAttribute& a,
+                                           const Cells& c, bool faces_apart) {
+  const std::size_t values = a.size();
+  auto same_cell = [&](std::uint32_t x, std::uint32_t y) {
+    return std::equal(c.KeyOf(x), c.KeyOf(x) + c.comps, c.KeyOf(y));
+  };
+  std::vector<std::uint32_t> cls(values, 0);  // first value of the class, in sorted order
+  for (std::size_t k = 0; k < c.order.size(); ++k)
+    cls[c.order[k]] =
+        k > 0 && same_cell(c.order[k], c.order[k - 1]) ? cls[c.order[k - 1]] : c.order[k];
+  std::vector<std::uint8_t> keep(values, 0);
+  if (faces_apart)
+    for (draco::FaceIndex f(0); f < mesh.num_faces(); ++f) {
+      const draco::Mesh::Face& face = mesh.face(f);
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t x = a.mapped_index(face[k]).value(),
+                            y = a.mapped_index(face[(k + 1) % 3]).value();
+        if (x != y && cls[x] == cls[y]) keep[x] = keep[y] = 1;
+      }
+    }
+  std::vector<std::uint32_t> canonical(values);
+  for (std::size_t k = 0; k < c.order.size();) {
+    std::size_t j = k;
+    std::int64_t first = -1;
+    for (; j < c.order.size() && cls[c.order[j]] == cls[c.order[k]]; ++j)
+      if (first < 0 && !keep[c.order[j]]) first = c.order[j];
+    for (std::size_t m = k; m < j; ++m)
+      canonical[c.order[m]] = keep[c.order[m]] ? c.order[m] : static_cast<std::uint32_t>(first);
+    k = j;
+  }
+  return canonical;
+}
+
+// Moves the value of each merged class (two or more values) to the centre of its cell: the
+// encoder's own arithmetic may then differ from the transform's by an ulp without taking it
+// into another cell (near a cell's edge it could, and every merged value would follow). A
+// class whose centre does not quantize back into it is left unmerged (its values their own
+// canonical again).
+void MoveToCentres(draco::PointAttribute& a, const Grid& grid, draco::AttributeTransform& t,
+                   const Cells& c, std::vector<std::uint32_t>& canonical) {
+  const std::size_t comps_in = static_cast<std::size_t>(a.num_components());
+  std::vector<std::uint32_t> moved;  // canonical values given their cell's centre
+  std::vector<float> saved;          // their values before
+  draco::Dequantizer deq;
+  draco::OctahedronToolBox octahedron;
+  if (grid.kind == Grid::kOctahedron)
+    octahedron.SetQuantizationBits(grid.bits);
+  else
+    deq.Init(grid.range, (1 << grid.bits) - 1);
+  std::vector<std::uint32_t> members(a.size(), 0);
+  for (std::uint32_t v : c.order) ++members[canonical[v]];
+  std::vector<float> value(comps_in), centre(comps_in);
+  for (std::uint32_t v : c.order) {
+    if (canonical[v] != v || members[v] < 2) continue;
+    a.GetValue(draco::AttributeValueIndex(v), value.data());
+    saved.insert(saved.end(), value.begin(), value.end());
+    moved.push_back(v);
+    const std::int32_t* cell = c.KeyOf(v);
+    if (grid.kind == Grid::kOctahedron)
+      octahedron.QuantizedOctahedralCoordsToUnitVector(cell[0], cell[1], centre.data());
+    else
+      for (std::size_t i = 0; i < comps_in; ++i)
+        centre[i] = deq.DequantizeFloat(cell[i]) + grid.min[i];
+    a.SetAttributeValue(draco::AttributeValueIndex(v), centre.data());
+  }
+  if (moved.empty()) return;
+  std::vector<std::uint32_t> sample_of(a.size(), 0);
+  for (std::size_t k = 0; k < c.sampled_value.size(); ++k)
+    sample_of[c.sampled_value[k]] = static_cast<std::uint32_t>(k);
+  std::vector<draco::PointIndex> check;
+  for (std::uint32_t v : moved) check.push_back(c.sample[sample_of[v]]);
+  std::unique_ptr<draco::PointAttribute> again =
+      t.InitTransformedAttribute(a, static_cast<int>(check.size()));
+  t.TransformAttribute(a, check, again.get());
+  const auto* back =
+      reinterpret_cast<const std::int32_t*>(again->GetAddress(draco::AttributeValueIndex(0)));
+  std::vector<std::uint8_t> undo(a.size(), 0);
+  for (std::size_t k = 0; k < moved.size(); ++k) {
+    const std::uint32_t v = moved[k];
+    if (std::equal(back + k * c.comps, back + (k + 1) * c.comps, c.KeyOf(v))) continue;
+    a.SetAttributeValue(draco::AttributeValueIndex(v), saved.data() + k * comps_in);
+    undo[v] = 1;
+  }
+  for (std::uint32_t w : c.order)
+    if (undo[canonical[w]]) canonical[w] = w;
 }
 
 }  // namespace
@@ -473,21 +638,12 @@ draco::AttributeQuantizationTransform BoxOf(const draco::PointAttribute& a, int 
 void SetQuantization(draco::ExpertEncoder& encoder, const draco::Mesh& mesh,
                      const Quantization& q) {
   for (int i = 0; i < mesh.num_attributes(); ++i) {
-    const draco::PointAttribute& a = *mesh.attribute(i);
-    if (a.attribute_type() == GeometryAttribute::POSITION) {
-      encoder.SetAttributeExplicitQuantization(i, q.position_bits, 3, q.position_origin,
-                                               q.position_range);
-    } else if (a.attribute_type() == GeometryAttribute::NORMAL && Quantized(a)) {
-      encoder.SetAttributeQuantization(i, q.normal_bits);
-    } else if (Quantized(a)) {
-      auto box = q.boxes.find(i);
-      draco::AttributeQuantizationTransform t = BoxOf(a, QuantizationBits(a, q));
-      if (box != q.boxes.end())
-        t.SetParameters(QuantizationBits(a, q), box->second.first.data(), a.num_components(),
-                        box->second.second);
-      encoder.SetAttributeExplicitQuantization(i, QuantizationBits(a, q), a.num_components(),
-                                               t.min_values().data(), t.range());
-    }
+    const Grid g = GridOf(*mesh.attribute(i), i, q);
+    if (g.kind == Grid::kOctahedron)
+      encoder.SetAttributeQuantization(i, g.bits);
+    else if (g.kind == Grid::kBox)
+      encoder.SetAttributeExplicitQuantization(i, g.bits, static_cast<int>(g.min.size()),
+                                               g.min.data(), g.range);
   }
 }
 
@@ -498,156 +654,23 @@ std::uint64_t PrepareForEncoding(draco::Mesh& mesh, Quantization& q) {
   const draco::PointAttribute* position = mesh.GetNamedAttribute(GeometryAttribute::POSITION);
   if (position == nullptr) return 0;
 
-  // Per float attribute: its values that quantize to the same integers (Draco's own
+  // Per quantized attribute: its values that quantize to the same integers (Draco's own
   // transforms, with the parameters SetQuantization gives the encoder) become one value at
-  // the cell's centre. Position values only where no face has two corners in one class:
-  // Draco builds connectivity on position values and would drop such a face.
+  // the cell's centre.
   bool changed = false;
   for (int i = 0; i < mesh.num_attributes(); ++i) {
     draco::PointAttribute& a = *mesh.attribute(i);
-    std::unique_ptr<draco::AttributeTransform> t;
-    if (a.attribute_type() == GeometryAttribute::POSITION) {
-      auto qt = std::make_unique<draco::AttributeQuantizationTransform>();
-      qt->SetParameters(q.position_bits, q.position_origin, 3, q.position_range);
-      t = std::move(qt);
-    } else if (a.attribute_type() == GeometryAttribute::NORMAL && Quantized(a)) {
-      auto ot = std::make_unique<draco::AttributeOctahedronTransform>();
-      ot->SetParameters(q.normal_bits);
-      t = std::move(ot);
-    } else if (Quantized(a)) {
-      auto box =
-          std::make_unique<draco::AttributeQuantizationTransform>(BoxOf(a, QuantizationBits(a, q)));
-      q.boxes[i] = {box->min_values(), box->range()};
-      t = std::move(box);
-    } else {
-      continue;
-    }
-    // The integers of each used value, computed from one point that uses it (point ids given
-    // explicitly: without them the transform's loop runs over points or values by version).
-    const std::size_t values = a.size();
-    std::vector<std::uint8_t> used(values, 0);
-    std::vector<draco::PointIndex> sample;
-    std::vector<std::uint32_t> sampled_value;
-    for (std::uint32_t p = 0; p < n; ++p) {
-      const std::uint32_t v = a.mapped_index(draco::PointIndex(p)).value();
-      if (used[v]) continue;
-      used[v] = 1;
-      sample.push_back(draco::PointIndex(p));
-      sampled_value.push_back(v);
-    }
-    std::unique_ptr<draco::PointAttribute> portable =
-        t->InitTransformedAttribute(a, static_cast<int>(sample.size()));
-    if (!t->TransformAttribute(a, sample, portable.get())) continue;
-    const std::size_t comps = static_cast<std::size_t>(portable->num_components());
-    const auto* ints =
-        reinterpret_cast<const std::int32_t*>(portable->GetAddress(draco::AttributeValueIndex(0)));
-    std::vector<std::int32_t> key(values * comps, 0);
-    for (std::size_t k = 0; k < sample.size(); ++k)
-      std::copy(ints + k * comps, ints + (k + 1) * comps, key.begin() + sampled_value[k] * comps);
-    std::vector<std::uint32_t> order;
-    for (std::uint32_t v = 0; v < values; ++v)
-      if (used[v]) order.push_back(v);
-    auto key_of = [&](std::uint32_t v) { return key.begin() + v * comps; };
-    std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) {
-      const int c = std::memcmp(&*key_of(x), &*key_of(y), comps * sizeof(std::int32_t));
-      return c != 0 ? c < 0 : x < y;
-    });
-    std::vector<std::uint32_t> cls(values, 0);  // first value of the class, in sorted order
-    for (std::size_t k = 0; k < order.size(); ++k)
-      cls[order[k]] =
-          k > 0 && std::equal(key_of(order[k]), key_of(order[k]) + comps, key_of(order[k - 1]))
-              ? cls[order[k - 1]]
-              : order[k];
-    std::vector<std::uint8_t> keep(values, 0);
-    if (&a == position)
-      for (draco::FaceIndex f(0); f < mesh.num_faces(); ++f) {
-        const draco::Mesh::Face& face = mesh.face(f);
-        for (int k = 0; k < 3; ++k) {
-          const std::uint32_t x = a.mapped_index(face[k]).value(),
-                              y = a.mapped_index(face[(k + 1) % 3]).value();
-          if (x != y && cls[x] == cls[y]) keep[x] = keep[y] = 1;
-        }
-      }
-    std::vector<std::uint32_t> canonical(values);
-    for (std::size_t k = 0; k < order.size();) {
-      std::size_t j = k;
-      std::int64_t first = -1;
-      for (; j < order.size() && cls[order[j]] == cls[order[k]]; ++j)
-        if (first < 0 && !keep[order[j]]) first = order[j];
-      for (std::size_t m = k; m < j; ++m)
-        canonical[order[m]] = keep[order[m]] ? order[m] : static_cast<std::uint32_t>(first);
-      k = j;
-    }
-    // Each merged class's value moves to the centre of its cell: the encoder's own arithmetic
-    // may then differ from the transform's by an ulp without taking it into another cell
-    // (near a cell's edge it could, and every merged value would follow). A class whose
-    // centre does not quantize back into it is left unmerged.
-    const int comps_in = a.num_components();
-    std::vector<std::uint32_t> moved;  // canonical values given their cell's centre
-    std::vector<float> saved;          // their values before
-    {
-      draco::Dequantizer deq;
-      draco::OctahedronToolBox octahedron;
-      const bool normal = a.attribute_type() == GeometryAttribute::NORMAL;
-      std::vector<float> min(static_cast<std::size_t>(comps_in), 0.f);
-      float range = 1;
-      int bits = q.normal_bits;
-      if (normal) {
-        octahedron.SetQuantizationBits(q.normal_bits);
-      } else if (&a == position) {
-        std::copy(q.position_origin, q.position_origin + 3, min.begin());
-        range = q.position_range;
-        bits = q.position_bits;
-      } else {
-        min = q.boxes[i].first;
-        range = q.boxes[i].second;
-        bits = QuantizationBits(a, q);
-      }
-      deq.Init(range, (1 << bits) - 1);
-      std::vector<float> value(static_cast<std::size_t>(comps_in));
-      for (std::size_t k = 0; k < order.size(); ++k) {
-        const std::uint32_t v = order[k];
-        if (canonical[v] != v || keep[v]) continue;
-        // Only classes of two or more values.
-        const bool alone = (k + 1 >= order.size() || canonical[order[k + 1]] != v) &&
-                           (k == 0 || canonical[order[k - 1]] != v);
-        if (alone) continue;
-        a.GetValue(draco::AttributeValueIndex(v), value.data());
-        saved.insert(saved.end(), value.begin(), value.end());
-        moved.push_back(v);
-        std::vector<float> centre(static_cast<std::size_t>(comps_in));
-        if (normal)
-          octahedron.QuantizedOctahedralCoordsToUnitVector(key_of(v)[0], key_of(v)[1],
-                                                           centre.data());
-        else
-          for (int c = 0; c < comps_in; ++c)
-            centre[static_cast<std::size_t>(c)] = deq.DequantizeFloat(key_of(v)[c]) + min[c];
-        a.SetAttributeValue(draco::AttributeValueIndex(v), centre.data());
-      }
-    }
-    if (!moved.empty()) {
-      std::vector<std::uint32_t> sample_of(values, 0);
-      for (std::size_t k = 0; k < sampled_value.size(); ++k)
-        sample_of[sampled_value[k]] = static_cast<std::uint32_t>(k);
-      std::vector<draco::PointIndex> check;
-      for (std::uint32_t v : moved) check.push_back(sample[sample_of[v]]);
-      std::unique_ptr<draco::PointAttribute> again =
-          t->InitTransformedAttribute(a, static_cast<int>(check.size()));
-      t->TransformAttribute(a, check, again.get());
-      const auto* back =
-          reinterpret_cast<const std::int32_t*>(again->GetAddress(draco::AttributeValueIndex(0)));
-      std::vector<std::uint8_t> undo(values, 0);
-      for (std::size_t k = 0; k < moved.size(); ++k) {
-        const std::uint32_t v = moved[k];
-        if (std::equal(back + k * comps, back + (k + 1) * comps, key_of(v))) continue;
-        a.SetAttributeValue(draco::AttributeValueIndex(v), saved.data() + k * comps_in);
-        undo[v] = 1;
-      }
-      for (std::uint32_t w : order)
-        if (undo[canonical[w]]) canonical[w] = w;
-    }
+    q.boxes.erase(i);  // computed again from the values before merging
+    Grid grid = GridOf(a, i, q);
+    if (grid.kind == Grid::kNone) continue;
+    if (grid.kind == Grid::kBox && &a != position) q.boxes[i] = {grid.min, grid.range};
+    std::unique_ptr<draco::AttributeTransform> t = grid.Transform();
+    std::optional<Cells> cells = CellsOf(a, n, *t);
+    if (!cells) continue;
+    std::vector<std::uint32_t> canonical = CanonicalValues(mesh, a, *cells, &a == position);
+    MoveToCentres(a, grid, *t, *cells, canonical);
     bool merges = false;
-    for (std::uint32_t v : order) merges = merges || canonical[v] != v;
+    for (std::uint32_t v : cells->order) merges = merges || canonical[v] != v;
     if (!merges) continue;
     changed = true;
     std::vector<std::uint32_t> mapped(n);

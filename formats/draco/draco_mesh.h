@@ -69,7 +69,7 @@ Result<model::SubMesh> FromDracoMesh(const draco::Mesh& mesh, VOrigin v, const d
 // How the attributes of an encoded mesh are quantized: positions on an explicit grid (one
 // for the whole scene), normals octahedral, other float attributes (texture coordinates,
 // float colours, tangents) on a box computed once from their own values and then given to
-// the encoder explicitly, so that WeldQuantized and the encoder agree to the bit.
+// the encoder explicitly, so that PrepareForEncoding and the encoder agree to the bit.
 struct Quantization {
   int position_bits = 11;
   float position_origin[3] = {0, 0, 0};
