@@ -51,7 +51,7 @@ struct BoundaryInfo {
 // ends there, as ranges of the optimizer's pools (no container per region).
 struct RegionWork {
   std::uint32_t submesh = 0, region = 0;
-  const std::vector<std::uint32_t>* records = nullptr;
+  std::span<const std::uint32_t> records;
   int axis = 2;
   int sign = 1;                      // orientation of the region's triangles in the projection
   std::size_t first = 0, count = 0;  // positions in the pools
@@ -77,6 +77,9 @@ class Optimizer {
   void Prepare(RegionWork& w);
   // Empty when every attribute is affine over the plane; else the name of one that is not.
   std::string CheckAffine(RegionWork& w);
+  // A region of two triangles that cannot lose a vertex: pins its corners (they stay, as
+  // every region's boundary corners do) and returns true; it needs no further work.
+  bool PinIfMinimalPair(const TriangleRecordSet& set, std::span<const std::uint32_t> region);
   void ComputeRemovable();
   // Whether boundary position `i` (pool index) of `w` lies straight between its two
   // boundary neighbours.
@@ -109,6 +112,9 @@ class Optimizer {
   std::vector<RegionWork> work_;
   std::vector<std::uint32_t> incident_total_, incident_active_;
   std::vector<std::uint8_t> blocked_, removable_;
+  std::vector<std::uint8_t> pinned_;  // corners of the regions PinIfMinimalPair settled
+  // Per submesh: its indices before Apply replaced them (empty: not replaced).
+  std::vector<std::vector<std::uint32_t>> original_indices_;
   // Pools of every region's positions, vertices, boundary ends and boundary edges.
   std::vector<std::uint32_t> positions_, vertices_;
   std::vector<BoundaryInfo> info_;
@@ -126,8 +132,8 @@ void Optimizer::Prepare(RegionWork& w) {
   const auto& P = rec_.positions;
   // Projection from the largest triangle (best conditioned), orientation from it exactly.
   double best = -1;
-  std::uint32_t seed = (*w.records)[0];
-  for (std::uint32_t r : *w.records) {
+  std::uint32_t seed = w.records[0];
+  for (std::uint32_t r : w.records) {
     const TriangleRecord& t = set.records[r];
     Vec3 n = records::TriangleNormal(P[t.position[0]], P[t.position[1]], P[t.position[2]]);
     double l = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
@@ -147,7 +153,7 @@ void Optimizer::Prepare(RegionWork& w) {
     } else {
       double len = std::sqrt(best);
       const Vec3& a = P[t.position[0]];
-      for (std::uint32_t r : *w.records)
+      for (std::uint32_t r : w.records)
         for (std::uint32_t p : set.records[r].position) {
           const Vec3& q = P[p];
           double d =
@@ -160,13 +166,14 @@ void Optimizer::Prepare(RegionWork& w) {
   corners_.clear();
   keys_.clear();
   w.first_boundary = boundary_.size();
-  for (std::uint32_t r : *w.records) {
+  const std::vector<std::uint32_t>& idx = asset_.submeshes[w.submesh].index.indices;
+  for (std::uint32_t r : w.records) {
     const TriangleRecord& t = set.records[r];
     if (Orient2D(Project(P[t.position[0]], w.axis), Project(P[t.position[1]], w.axis),
                  Project(P[t.position[2]], w.axis)) != w.sign)
       return Fail(w, "a triangle is folded or degenerate in the region's projection");
     for (std::uint32_t k = 0; k < 3; ++k) {
-      corners_.push_back({t.position[k], t.vertex[k]});
+      corners_.push_back({t.position[k], idx[3 * r + k]});
       std::uint64_t a = t.position[k], b = t.position[(k + 1) % 3];
       keys_.push_back(std::min(a, b) << 32 | std::max(a, b));
       if (t.has_neighbour(static_cast<int>(k)) &&
@@ -203,7 +210,7 @@ void Optimizer::Prepare(RegionWork& w) {
   const std::size_t edges =
       static_cast<std::size_t>(std::unique(keys_.begin(), keys_.end()) - keys_.begin());
   w.chi = static_cast<std::int64_t>(w.count) - static_cast<std::int64_t>(edges) +
-          static_cast<std::int64_t>(w.records->size());
+          static_cast<std::int64_t>(w.records.size());
   // The affine-attribute check, for regions with a vertex that could go (inside, or straight
   // on the boundary): the others are at their lower bound already (every vertex a corner of
   // the boundary), and whether they fail changes nothing for their neighbours, whose shared
@@ -289,13 +296,40 @@ bool Optimizer::Through(const RegionWork& w, std::size_t i) const {
                                     ((u.y < m.y && m.y < v.y) || (v.y < m.y && m.y < u.y)));
 }
 
+bool Optimizer::PinIfMinimalPair(const TriangleRecordSet& set,
+                                 std::span<const std::uint32_t> region) {
+  // Exact mode only: with tolerances the pair is not coplanar, and the full analysis decides.
+  if (region.size() != 2 || options_.angle_degrees != 0 || options_.distance != 0) return false;
+  // Two triangles x = (p, q, c) and y = (q, p, d) share the edge p-q (one edge only: two
+  // would make them one triangle reversed, which does not face the same way), so the region
+  // is the quad p-d-q-c with four distinct corners, at its lower bound of two triangles
+  // unless p or q lies straight between c and d. Its seam, fold and attribute checks cannot
+  // fail (the shared edge's ends have one attribute class, the pair faces one way).
+  const TriangleRecord& x = set.records[region[0]];
+  int e = 0;
+  while (e < 3 && !(x.mergeable[e] && x.neighbour[e] / 3 == region[1])) ++e;
+  if (e == 3) return false;
+  const TriangleRecord& y = set.records[region[1]];
+  const auto& P = rec_.positions;
+  const std::uint32_t p = x.position[e], q = x.position[(e + 1) % 3], c = x.position[(e + 2) % 3],
+                      d = y.position[(x.neighbour[e] % 3 + 2) % 3];
+  const int axis = DominantAxis(records::TriangleNormal(P[p], P[q], P[c]));
+  const Point2 pc = Project(P[c], axis), pd = Project(P[d], axis);
+  for (std::uint32_t m : {p, q}) {
+    const Point2 pm = Project(P[m], axis);
+    if (Orient2D(pc, pm, pd) == 0) return false;  // straight (or worse): the full analysis
+  }
+  for (std::uint32_t m : {p, q, c, d}) pinned_[m] = 1;
+  return true;
+}
+
 void Optimizer::ComputeRemovable() {
   std::fill(incident_active_.begin(), incident_active_.end(), 0);
-  std::fill(blocked_.begin(), blocked_.end(), 0);
+  blocked_ = pinned_;
   for (const RegionWork& w : work_) {
     if (w.failed) continue;
     const TriangleRecordSet& set = rec_.submeshes[w.submesh];
-    for (std::uint32_t r : *w.records)
+    for (std::uint32_t r : w.records)
       for (std::uint32_t p : set.records[r].position) ++incident_active_[p];
     for (std::size_t i = w.first; i < w.first + w.count; ++i) {
       const BoundaryInfo& info = info_[i];
@@ -352,8 +386,7 @@ void Optimizer::Triangulate(RegionWork& w) {
   if (tri.triangles.size() != w.lower_bound)
     return Fail(w, "triangulation has " + std::to_string(tri.triangles.size()) +
                        " triangles, expected n + 2h - 2 = " + std::to_string(w.lower_bound));
-  if (tri.triangles.size() >= w.records->size())
-    return Fail(w, "no fewer triangles than the input");
+  if (tri.triangles.size() >= w.records.size()) return Fail(w, "no fewer triangles than the input");
   // Orientation, degeneracy, directed boundary and area.
   std::vector<std::uint64_t> want, got;
   for (auto [a, b] : segments) want.push_back(std::uint64_t{a} << 32 | b);
@@ -373,7 +406,7 @@ void Optimizer::Triangulate(RegionWork& w) {
       got.push_back(e);
   std::sort(want.begin(), want.end());
   if (want != got) return Fail(w, "the new triangles do not have the region's boundary");
-  for (std::uint32_t r : *w.records) {
+  for (std::uint32_t r : w.records) {
     const TriangleRecord& t = set.records[r];
     area_old +=
         std::fabs(Area2(Project(P[t.position[0]], w.axis), Project(P[t.position[1]], w.axis),
@@ -401,6 +434,7 @@ Result<MergeReport> Optimizer::Run() {
   incident_active_.assign(np, 0);
   blocked_.assign(np, 0);
   removable_.assign(np, 0);
+  pinned_.assign(np, 0);
   // Reserved, not touched: no page is faulted in beyond what is written.
   std::size_t regions = 0, region_records = 0;
   for (const TriangleRecordSet& set : rec_.submeshes) {
@@ -431,13 +465,17 @@ Result<MergeReport> Optimizer::Run() {
       for (std::uint32_t p : r.position)
         if (p < np) ++incident_total_[p];
     for (std::uint32_t k = 0; k < set.regions.size(); ++k) {
+      ++report_.regions;
+      if (PinIfMinimalPair(set, set.regions[k])) {
+        ++report_.regions_unchanged;
+        continue;
+      }
       RegionWork& w = work_.emplace_back();
       w.submesh = s;
       w.region = k;
-      w.records = &set.regions[k];
+      w.records = set.regions[k];
     }
   }
-  report_.regions = work_.size();
   for (RegionWork& w : work_) Prepare(w);
   for (int iteration = 0;; ++iteration) {
     ComputeRemovable();
@@ -461,18 +499,18 @@ Result<MergeReport> Optimizer::Run() {
   // Report.
   std::uint64_t in_regions = 0, lb = 0;
   for (const RegionWork& w : work_) {
-    in_regions += w.records->size();
+    in_regions += w.records.size();
     if (w.failed) {
       report_.regions_skipped.push_back(
-          {w.submesh, w.region, static_cast<std::uint32_t>(w.records->size()), w.reason});
-      lb += w.lower_bound ? w.lower_bound : w.records->size();
+          {w.submesh, w.region, static_cast<std::uint32_t>(w.records.size()), w.reason});
+      lb += w.lower_bound ? w.lower_bound : w.records.size();
     } else if (w.has_result) {
       ++report_.regions_merged;
       lb += w.result.size();
       report_.max_deviation = std::max(report_.max_deviation, w.deviation);
     } else {
       ++report_.regions_unchanged;
-      lb += w.records->size();
+      lb += w.records.size();
     }
   }
   report_.lower_bound_triangles = before.triangles - in_regions + lb;
@@ -488,6 +526,7 @@ Result<MergeReport> Optimizer::Run() {
 }
 
 void Optimizer::Apply() {
+  original_indices_.resize(asset_.submeshes.size());
   std::vector<std::vector<const RegionWork*>> by_submesh(asset_.submeshes.size());
   for (const RegionWork& w : work_) {
     if (by_submesh[w.submesh].empty())
@@ -548,6 +587,7 @@ void Optimizer::Apply() {
     // A trailing partial triangle (malformed input) is kept as stored.
     out.insert(out.end(), idx.begin() + static_cast<std::ptrdiff_t>(3 * set.records.size()),
                idx.end());
+    original_indices_[s].swap(sm.index.indices);
     sm.index.indices = std::move(out);
   }
   if (asset_.edge_lists) {
@@ -599,10 +639,12 @@ void Optimizer::Compact() {
       for (std::uint32_t v : sm.index.indices)
         if (v < vd->vertex_count) used_after[v] = 1;
       const TriangleRecordSet& set = rec_.submeshes[s];
+      // The records' triangles, as they were before Apply.
+      const std::vector<std::uint32_t>& before =
+          original_indices_[s].empty() ? sm.index.indices : original_indices_[s];
       if (set.skip_reason.empty())
-        for (const TriangleRecord& r : set.records)
-          for (std::uint32_t v : r.vertex)
-            if (v < vd->vertex_count) used_before[v] = 1;
+        for (std::size_t i = 0; i < 3 * set.records.size(); ++i)
+          if (before[i] < vd->vertex_count) used_before[before[i]] = 1;
     }
     std::vector<std::uint32_t> remap(vd->vertex_count);
     std::uint32_t kept = 0;

@@ -62,11 +62,15 @@ std::uint64_t Bits(double d) { return std::bit_cast<std::uint64_t>(d == 0 ? 0.0 
 // Which corners of `target` move in a pose or a morph keyframe.
 void MarkMoving(const model::Asset& asset, std::uint16_t target, const model::VertexData& vd,
                 const model::VertexElement& pos, std::vector<std::uint8_t>& moves) {
+  auto mark = [&](std::uint32_t v) {
+    if (moves.empty()) moves.assign(vd.vertex_count, 0);
+    moves[v] = 1;
+  };
   if (asset.poses)
     for (const model::Pose& pose : *asset.poses) {
       if (pose.target != target) continue;
       for (const model::PoseVertex& pv : pose.vertices)
-        if (pv.index < moves.size()) moves[pv.index] = 1;
+        if (pv.index < vd.vertex_count) mark(pv.index);
     }
   if (!asset.animations) return;
   const model::VertexElement* normal = vd.FindElement(model::kNormal);
@@ -77,7 +81,7 @@ void MarkMoving(const model::Asset& asset, std::uint16_t target, const model::Ve
         if (kf.kind != model::kMorphKeyframeChunk) continue;
         std::size_t stride = kf.includes_normals.value_or(false) ? 6 : 3;
         if (kf.morph.size() != stride * vd.vertex_count) {
-          std::fill(moves.begin(), moves.end(), 1);  // cannot tell: freeze all
+          moves.assign(vd.vertex_count, 1);  // cannot tell: freeze all
           return;
         }
         for (std::uint32_t v = 0; v < vd.vertex_count; ++v) {
@@ -92,7 +96,7 @@ void MarkMoving(const model::Asset& asset, std::uint16_t target, const model::Ve
             for (int k = 0; k < 3; ++k)
               moved = moved || static_cast<double>(m[3 + k].value) != n[k];
           }
-          if (moved) moves[v] = 1;
+          if (moved) mark(v);
         }
       }
     }
@@ -187,12 +191,11 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     g.present = true;
     g.position.resize(vd->vertex_count);
     g.attributes.resize(vd->vertex_count);
-    g.skin.assign(vd->vertex_count, 0);
-    g.moves.assign(vd->vertex_count, 0);
     // Skins: sorted (bone, weight bits) per vertex.
     const std::vector<model::BoneAssignment>& bas =
         t == 0 ? asset.shared_bone_assignments : asset.submeshes[t - 1].bone_assignments;
     if (!bas.empty()) {
+      g.skin.assign(vd->vertex_count, 0);
       std::vector<std::vector<std::pair<std::uint16_t, std::uint32_t>>> per(vd->vertex_count);
       for (const model::BoneAssignment& ba : bas)
         if (ba.vertex < vd->vertex_count) per[ba.vertex].push_back({ba.bone, ba.weight.bits()});
@@ -240,7 +243,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     for (const model::VertexElement& e : vd->elements)
       if (&e != pos) others.push_back(column(e));
     auto hash_of = [&](std::uint32_t v) {
-      std::uint64_t h = g.skin[v];
+      std::uint64_t h = g.SkinOf(v);
       for (const Column& e : others) {
         const std::uint8_t* b = e.at(v);
         const std::size_t size = e.size;
@@ -255,7 +258,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       return h;
     };
     auto equal = [&](std::uint32_t x, std::uint32_t y) {
-      if (g.skin[x] != g.skin[y]) return false;
+      if (g.SkinOf(x) != g.SkinOf(y)) return false;
       for (const Column& e : others)
         if (std::memcmp(e.at(x), e.at(y), e.size) != 0) return false;
       return true;
@@ -270,6 +273,9 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
   }
 
   const double cos_limit = std::cos(options.angle_degrees * std::numbers::pi / 180.0);
+  // Scratch of the edge matching, reused by every submesh.
+  constexpr std::uint32_t kNoLocal = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> local(out.positions.size(), kNoLocal), seen, corner, start, edges;
   for (std::uint32_t s = 0; s < asset.submeshes.size(); ++s) {
     const model::SubMesh& sm = asset.submeshes[s];
     TriangleRecordSet& set = out.submeshes.emplace_back();
@@ -294,14 +300,14 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     for (std::size_t r = 0; r < n; ++r) {
       TriangleRecord& rec = set.records[r];
       bool valid = true;
+      const std::uint32_t* v = &idx[3 * r];
       for (int k = 0; k < 3; ++k) {
-        rec.vertex[k] = idx[3 * r + k];
-        if (rec.vertex[k] >= g.position.size()) {
+        if (v[k] >= g.position.size()) {
           valid = false;
           rec.position[k] = 0xFFFFFFFFu;
         } else {
-          rec.position[k] = g.position[rec.vertex[k]];
-          if (g.moves[rec.vertex[k]]) valid = false;
+          rec.position[k] = g.position[v[k]];
+          if (g.Moves(v[k])) valid = false;
         }
       }
       if (valid) {
@@ -310,31 +316,44 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
         Vec3 nrm = TriangleNormal(a, b, c);
         int axis = DominantAxis(nrm);
         valid = merge::Orient2D(Project(a, axis), Project(b, axis), Project(c, axis)) != 0;
-        valid = valid && g.skin[rec.vertex[0]] == g.skin[rec.vertex[1]] &&
-                g.skin[rec.vertex[0]] == g.skin[rec.vertex[2]];
+        valid = valid && g.SkinOf(v[0]) == g.SkinOf(v[1]) && g.SkinOf(v[0]) == g.SkinOf(v[2]);
       }
       rec.eligible = valid;
     }
     // Edge matching: each record edge listed under its lower position (counting sort), then
     // within each list the edges with the same other end. Exactly two, in opposite
-    // directions, of two records: neighbours.
+    // directions, of two records: neighbours. Positions get dense ids local to the submesh
+    // (`corner`, per record corner), so the lists cost the submesh's size, not the asset's.
     // (start[p] ends as the first entry of position p's list, start[p + 1] one past its last.)
+    corner.assign(3 * n, 0);
+    std::uint32_t locals = 0;
+    for (std::uint32_t r = 0; r < n; ++r)
+      if (set.records[r].eligible)
+        for (std::uint32_t k = 0; k < 3; ++k) {
+          std::uint32_t& l = local[set.records[r].position[k]];
+          if (l == kNoLocal) {
+            l = locals++;
+            seen.push_back(set.records[r].position[k]);
+          }
+          corner[3 * r + k] = l;
+        }
+    for (std::uint32_t p : seen) local[p] = kNoLocal;
+    seen.clear();
     auto lower = [&](std::uint32_t r, std::uint32_t e) {
-      return std::min(set.records[r].position[e], set.records[r].position[(e + 1) % 3]);
+      return std::min(corner[3 * r + e], corner[3 * r + (e + 1) % 3]);
     };
-    std::vector<std::uint32_t> start(out.positions.size() + 1, 0);
+    start.assign(std::size_t{locals} + 1, 0);
     for (std::uint32_t r = 0; r < n; ++r)
       if (set.records[r].eligible)
         for (std::uint32_t e = 0; e < 3; ++e) ++start[lower(r, e)];
     for (std::size_t i = 1; i + 1 < start.size(); ++i) start[i] += start[i - 1];
     if (start.size() > 1) start.back() = start[start.size() - 2];
-    std::vector<std::uint32_t> edges(start.back());
+    edges.resize(start.back());
     for (std::uint32_t r = static_cast<std::uint32_t>(n); r-- > 0;)
       if (set.records[r].eligible)
         for (std::uint32_t e = 3; e-- > 0;) edges[--start[lower(r, e)]] = 3 * r + e;
     auto other_end = [&](std::uint32_t x) {
-      const TriangleRecord& rx = set.records[x / 3];
-      return std::max(rx.position[x % 3], rx.position[(x % 3 + 1) % 3]);
+      return std::max(corner[x], corner[x - x % 3 + (x % 3 + 1) % 3]);
     };
     for (std::size_t p = 0; p + 1 < start.size(); ++p) {
       const std::uint32_t* b = edges.data() + start[p];
@@ -377,8 +396,6 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
         i = j;
       }
     }
-    std::vector<std::uint32_t>().swap(edges);
-    std::vector<std::uint32_t>().swap(start);
     // Merge conditions per matched pair.
     for (std::uint32_t r = 0; r < n; ++r) {
       TriangleRecord& rx = set.records[r];
@@ -394,8 +411,8 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
         // Attributes continuous: same class at both ends (x's corner e sits where y's f+1).
         // The class includes the skin, and a record's corners share one: same skin too.
         bool ok =
-            g.attributes[rx.vertex[e]] == g.attributes[ry.vertex[(f + 1) % 3]] &&
-            g.attributes[rx.vertex[(e + 1) % 3]] == g.attributes[ry.vertex[f]] &&
+            g.attributes[idx[3 * r + e]] == g.attributes[idx[y - f + (f + 1) % 3]] &&
+            g.attributes[idx[3 * r + (e + 1) % 3]] == g.attributes[idx[y]] &&
             // 3DS smoothing groups: one mask per face, so a region keeps one.
             (sm.smoothing_groups.empty() || sm.smoothing_groups[r] == sm.smoothing_groups[y / 3]);
         if (ok) {
@@ -480,19 +497,21 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       set.group2.reserve(in_regions);
     }
     std::vector<std::int32_t> region_of_root(n, -1);
+    std::uint32_t regions = 0;
     for (std::uint32_t r = 0; r < n; ++r) {
       std::uint32_t rt = root[r];
       if (size[rt] < 2) {
         set.group1.push_back(r);
         continue;
       }
-      if (region_of_root[rt] < 0) {
-        region_of_root[rt] = static_cast<std::int32_t>(set.regions.size());
-        set.regions.emplace_back().reserve(size[rt]);
-      }
+      if (region_of_root[rt] < 0) region_of_root[rt] = static_cast<std::int32_t>(regions++);
       set.records[r].region = region_of_root[rt];
-      set.regions[region_of_root[rt]].push_back(r);
       set.group2.push_back(r);
+    }
+    {
+      std::vector<std::int32_t> region_of_record(n);
+      for (std::uint32_t r = 0; r < n; ++r) region_of_record[r] = set.records[r].region;
+      set.regions.Assign(region_of_record, regions);
     }
     // In tolerance mode a neighbour may be mergeable yet in another region: not an interior
     // edge then.
@@ -502,6 +521,18 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
           rec.mergeable[e] = false;
   }
   return out;
+}
+
+void RegionList::Assign(const std::vector<std::int32_t>& region_of_record, std::uint32_t regions) {
+  start_.assign(std::size_t{regions} + 1, 0);
+  for (std::int32_t k : region_of_record)
+    if (k >= 0) ++start_[static_cast<std::size_t>(k) + 1];
+  for (std::size_t k = 1; k < start_.size(); ++k) start_[k] += start_[k - 1];
+  records_.resize(start_.back());
+  std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
+  for (std::uint32_t r = 0; r < region_of_record.size(); ++r)
+    if (region_of_record[r] >= 0)
+      records_[next[static_cast<std::size_t>(region_of_record[r])]++] = r;
 }
 
 std::vector<std::vector<std::uint32_t>> BoundaryLoops(const TriangleRecordSet& set,

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -29,14 +30,17 @@ struct GeometryRecords {
   std::vector<std::uint32_t> position;    // welded position id (asset-wide)
   std::vector<std::uint32_t> attributes;  // equal ids: identical bytes of every element but
                                           // the position, and identical bone assignments
-  std::vector<std::uint32_t> skin;        // bone-assignment set id, 0 = none
+  std::vector<std::uint32_t> skin;        // bone-assignment set id, 0 = none (empty: none)
   std::vector<std::uint8_t> moves;        // 1 when a pose or a morph keyframe moves it
+                                          // (empty: nothing moves)
+  std::uint32_t SkinOf(std::uint32_t v) const { return skin.empty() ? 0 : skin[v]; }
+  bool Moves(std::uint32_t v) const { return !moves.empty() && moves[v] != 0; }
 };
 
 // One JL_triangle: three corners, three edges (corner e to corner e+1), keyed by welded
-// position so that duplicated vertices still share edges.
+// position so that duplicated vertices still share edges. Record r is triangle r of the
+// submesh's index list: its vertices are indices 3r, 3r+1, 3r+2 (not stored again).
 struct TriangleRecord {
-  std::array<std::uint32_t, 3> vertex{};    // indices into the submesh's geometry
   std::array<std::uint32_t, 3> position{};  // welded position ids
   std::int32_t region = -1;                 // -1: JL_group1; else the JL_group2 region id
   bool eligible = false;                    // non-degenerate, no moving corner
@@ -48,15 +52,30 @@ struct TriangleRecord {
   std::array<bool, 3> mergeable{};  // the neighbour across edge e may join the same region
 };
 
+// Region id -> its records (ascending), stored in one array.
+class RegionList {
+ public:
+  std::size_t size() const { return start_.empty() ? 0 : start_.size() - 1; }
+  std::span<const std::uint32_t> operator[](std::size_t k) const {
+    return {records_.data() + start_[k], start_[k + 1] - start_[k]};
+  }
+  // Builds the list from each record's region (-1: none) and the region count.
+  void Assign(const std::vector<std::int32_t>& region_of_record, std::uint32_t regions);
+
+ private:
+  std::vector<std::uint32_t> start_;  // region k's records: records_[start_[k], start_[k+1])
+  std::vector<std::uint32_t> records_;
+};
+
 struct TriangleRecordSet {
   std::uint32_t submesh = 0;
   std::uint16_t target = 0;  // 0 = shared geometry, k = submesh k-1
   // Empty when the submesh takes part; otherwise why it does not (strips, fans, points...).
   std::string skip_reason;
   std::vector<TriangleRecord> records;
-  std::vector<std::uint32_t> group1;                // JL_group1: no mergeable neighbour
-  std::vector<std::uint32_t> group2;                // JL_group2: in a region of two or more
-  std::vector<std::vector<std::uint32_t>> regions;  // region id -> its records
+  std::vector<std::uint32_t> group1;  // JL_group1: no mergeable neighbour
+  std::vector<std::uint32_t> group2;  // JL_group2: in a region of two or more
+  RegionList regions;                 // region id -> its records
 };
 
 struct AssetRecords {
