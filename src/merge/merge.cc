@@ -120,8 +120,11 @@ class Optimizer {
   std::vector<BoundaryInfo> info_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary_;
   // Scratch reused from region to region.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> corners_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> distinct_;  // (position, vertex)
   std::vector<std::uint64_t> keys_;
+  // By welded position: the region (stamp_) that last saw it and its index in distinct_.
+  std::vector<std::uint32_t> stamp_of_, slot_of_;
+  std::uint32_t stamp_ = 0;
   std::vector<std::array<double, 4>> values_;
   MergeReport report_;
 };
@@ -163,8 +166,13 @@ void Optimizer::Prepare(RegionWork& w) {
     }
   }
   if (w.sign == 0) return Fail(w, "degenerate seed triangle");
-  corners_.clear();
+  // Distinct positions by stamp (no sort of all corners): one vertex per position, the
+  // lowest, and every other one there must have its attributes.
+  ++stamp_;
+  distinct_.clear();
   keys_.clear();
+  bool seam = false;
+  std::size_t interior = 0;  // record edges with their neighbour in the region (two per edge)
   w.first_boundary = boundary_.size();
   const std::vector<std::uint32_t>& idx = asset_.submeshes[w.submesh].index.indices;
   for (std::uint32_t r : w.records) {
@@ -173,41 +181,49 @@ void Optimizer::Prepare(RegionWork& w) {
                  Project(P[t.position[2]], w.axis)) != w.sign)
       return Fail(w, "a triangle is folded or degenerate in the region's projection");
     for (std::uint32_t k = 0; k < 3; ++k) {
-      corners_.push_back({t.position[k], idx[3 * r + k]});
-      std::uint64_t a = t.position[k], b = t.position[(k + 1) % 3];
-      keys_.push_back(std::min(a, b) << 32 | std::max(a, b));
+      const std::uint32_t p = t.position[k], v = idx[3 * r + k];
+      if (stamp_of_[p] != stamp_) {
+        stamp_of_[p] = stamp_;
+        slot_of_[p] = static_cast<std::uint32_t>(distinct_.size());
+        distinct_.push_back({p, v});
+      } else if (std::uint32_t& first = distinct_[slot_of_[p]].second; first != v) {
+        seam = seam || g.attributes[first] != g.attributes[v];
+        first = std::min(first, v);
+      }
       if (t.has_neighbour(static_cast<int>(k)) &&
-          set.records[t.neighbour[k] / 3].region == t.region)
+          set.records[t.neighbour[k] / 3].region == t.region) {
+        ++interior;
         continue;
-      boundary_.push_back({t.position[k], t.position[(k + 1) % 3]});
+      }
+      const std::uint32_t q = t.position[(k + 1) % 3];
+      boundary_.push_back({p, q});
+      keys_.push_back(std::uint64_t{std::min(p, q)} << 32 | std::max(p, q));
     }
   }
+  if (seam) return Fail(w, "attribute seam inside the region (one position, two attribute sets)");
   w.boundary_count = boundary_.size() - w.first_boundary;
-  // One vertex per position: the lowest, and every other one there must have its attributes.
-  std::sort(corners_.begin(), corners_.end());
+  std::sort(distinct_.begin(), distinct_.end());
   w.first = positions_.size();
-  for (std::size_t i = 0; i < corners_.size();) {
-    std::size_t j = i + 1;
-    for (; j < corners_.size() && corners_[j].first == corners_[i].first; ++j)
-      if (corners_[j].second != corners_[i].second &&
-          g.attributes[corners_[j].second] != g.attributes[corners_[i].second])
-        return Fail(w, "attribute seam inside the region (one position, two attribute sets)");
-    positions_.push_back(corners_[i].first);
-    vertices_.push_back(corners_[i].second);
+  for (std::size_t i = 0; i < distinct_.size(); ++i) {
+    slot_of_[distinct_[i].first] = static_cast<std::uint32_t>(i);
+    positions_.push_back(distinct_[i].first);
+    vertices_.push_back(distinct_[i].second);
     info_.emplace_back();
-    i = j;
   }
   w.count = positions_.size() - w.first;
   for (auto [a, b] : Boundary(w)) {
-    BoundaryInfo& out = info_[At(w, a)];
+    BoundaryInfo& out = info_[w.first + slot_of_[a]];
     ++out.out_count;
     out.to = b;
-    BoundaryInfo& in = info_[At(w, b)];
+    BoundaryInfo& in = info_[w.first + slot_of_[b]];
     ++in.in_count;
     in.from = a;
   }
+  // Distinct edges: the interior ones (each shared by exactly two records: their edge lists
+  // had no third entry) and the distinct boundary ones (non-manifold input repeats some).
   std::sort(keys_.begin(), keys_.end());
   const std::size_t edges =
+      interior / 2 +
       static_cast<std::size_t>(std::unique(keys_.begin(), keys_.end()) - keys_.begin());
   w.chi = static_cast<std::int64_t>(w.count) - static_cast<std::int64_t>(edges) +
           static_cast<std::int64_t>(w.records.size());
@@ -435,6 +451,8 @@ Result<MergeReport> Optimizer::Run() {
   blocked_.assign(np, 0);
   removable_.assign(np, 0);
   pinned_.assign(np, 0);
+  stamp_of_.assign(np, 0);
+  slot_of_.resize(np);
   // Reserved, not touched: no page is faulted in beyond what is written.
   std::size_t regions = 0, region_records = 0;
   for (const TriangleRecordSet& set : rec_.submeshes) {

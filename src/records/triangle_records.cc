@@ -275,7 +275,8 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
   const double cos_limit = std::cos(options.angle_degrees * std::numbers::pi / 180.0);
   // Scratch of the edge matching, reused by every submesh.
   constexpr std::uint32_t kNoLocal = 0xFFFFFFFFu;
-  std::vector<std::uint32_t> local(out.positions.size(), kNoLocal), seen, corner, start, edges;
+  std::vector<std::uint32_t> local(out.positions.size(), kNoLocal), seen, corner, start;
+  std::vector<std::uint64_t> edges;
   for (std::uint32_t s = 0; s < asset.submeshes.size(); ++s) {
     const model::SubMesh& sm = asset.submeshes[s];
     TriangleRecordSet& set = out.submeshes.emplace_back();
@@ -348,51 +349,37 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
         for (std::uint32_t e = 0; e < 3; ++e) ++start[lower(r, e)];
     for (std::size_t i = 1; i + 1 < start.size(); ++i) start[i] += start[i - 1];
     if (start.size() > 1) start.back() = start[start.size() - 2];
+    // Each entry: the edge's other end (high half) and the edge (low half), so that a list
+    // is grouped by sorting it, without looking anything up.
     edges.resize(start.back());
     for (std::uint32_t r = static_cast<std::uint32_t>(n); r-- > 0;)
       if (set.records[r].eligible)
-        for (std::uint32_t e = 3; e-- > 0;) edges[--start[lower(r, e)]] = 3 * r + e;
-    auto other_end = [&](std::uint32_t x) {
-      return std::max(corner[x], corner[x - x % 3 + (x % 3 + 1) % 3]);
-    };
+        for (std::uint32_t e = 3; e-- > 0;) {
+          const std::uint64_t upper = std::max(corner[3 * r + e], corner[3 * r + (e + 1) % 3]);
+          edges[--start[lower(r, e)]] = upper << 32 | (3 * r + e);
+        }
     for (std::size_t p = 0; p + 1 < start.size(); ++p) {
-      const std::uint32_t* b = edges.data() + start[p];
-      const std::uint32_t* e = edges.data() + start[p + 1];
-      const std::size_t count = static_cast<std::size_t>(e - b);
+      std::uint64_t* const b = edges.data() + start[p];
+      const std::size_t count = start[p + 1] - start[p];
       if (count < 2) continue;
-      auto pair = [&](std::uint32_t x, std::uint32_t y) {
-        TriangleRecord &rx = set.records[x / 3], &ry = set.records[y / 3];
-        // Opposite directions: x goes P->Q, y goes Q->P.
-        if (rx.position[x % 3] == ry.position[(y % 3 + 1) % 3] && x / 3 != y / 3) {
-          rx.neighbour[x % 3] = y;
-          ry.neighbour[y % 3] = x;
-        }
-      };
       if (count <= 16) {
-        std::uint32_t ends[16];
-        for (std::size_t i = 0; i < count; ++i) ends[i] = other_end(b[i]);
-        for (std::size_t i = 0; i < count; ++i) {
-          const std::uint32_t oi = ends[i];
-          std::uint32_t partner = 0, same = 0;
-          for (std::size_t j = 0; j < count; ++j)
-            if (j != i && ends[j] == oi) {
-              ++same;
-              partner = b[j];
-            }
-          if (same == 1 && b[i] < partner) pair(b[i], partner);
-        }
-        continue;
+        for (std::size_t i = 1; i < count; ++i)
+          for (std::size_t j = i; j > 0 && b[j] < b[j - 1]; --j) std::swap(b[j], b[j - 1]);
+      } else {
+        std::sort(b, b + count);
       }
-      // High valence: sort by the other end instead of comparing every pair.
-      std::sort(edges.begin() + start[p], edges.begin() + start[p + 1],
-                [&](std::uint32_t x, std::uint32_t y) {
-                  const std::uint32_t ox = other_end(x), oy = other_end(y);
-                  return ox != oy ? ox < oy : x < y;
-                });
       for (std::size_t i = 0; i < count;) {
         std::size_t j = i + 1;
-        while (j < count && other_end(b[j]) == other_end(b[i])) ++j;
-        if (j - i == 2) pair(b[i], b[i + 1]);
+        while (j < count && b[j] >> 32 == b[i] >> 32) ++j;
+        if (j - i == 2) {
+          const std::uint32_t x = static_cast<std::uint32_t>(b[i]),
+                              y = static_cast<std::uint32_t>(b[i + 1]);
+          // Opposite directions (they start at different ends), two records.
+          if (corner[x] != corner[y] && x / 3 != y / 3) {
+            set.records[x / 3].neighbour[x % 3] = y;
+            set.records[y / 3].neighbour[y % 3] = x;
+          }
+        }
         i = j;
       }
     }

@@ -4,11 +4,14 @@
 // from its input, measured the same way for both (meshpress diff's symmetric Hausdorff
 // distance, relative to the diagonal). Optionally writes each input as OBJ for Blender
 // (tools/bench/blender_dissolve.py). Markdown on stdout.
-//   optimize_compare [--obj DIR] MESH...
+//   optimize_compare [--obj DIR] [--runs N] MESH...   (in-process seconds: median of N runs,
+//   default 5, the two tools alternating)
 #include <meshoptimizer.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <string>
@@ -27,6 +30,11 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
 }
 
 // meshopt_simplify on every triangle-list submesh; positions of the submesh's geometry.
@@ -125,10 +133,13 @@ int main(int argc, char** argv) {
     return 0;
   }
   std::string obj_dir;
+  int runs = 5;
   std::vector<std::string> inputs;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--obj") == 0 && i + 1 < argc) {
       obj_dir = argv[++i];
+    } else if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
+      runs = std::max(1, std::atoi(argv[++i]));
     } else {
       inputs.push_back(argv[i]);
     }
@@ -150,23 +161,29 @@ int main(int argc, char** argv) {
       std::string name = path.substr(path.find_last_of('/') + 1);
       WriteObj(*asset, obj_dir + "/" + name + ".obj");
     }
-    model::Asset ours = *asset;
-    auto t0 = Clock::now();
-    auto report = merge::Optimize(ours, {}, diag);
-    double ours_s = Seconds(t0);
-    if (!report.ok()) return 3;
-    model::Asset theirs = *asset;
+    // Alternating runs on fresh copies (copying not timed); the median of each.
+    model::Asset ours, theirs;
+    std::vector<double> ours_s, theirs_s;
+    Result<merge::MergeReport> report = merge::MergeReport{};
     std::uint64_t theirs_after = 0;
-    double theirs_s = SimplifyAll(theirs, theirs_after);
+    for (int k = 0; k < runs; ++k) {
+      ours = *asset;
+      auto t0 = Clock::now();
+      report = merge::Optimize(ours, {}, diag);
+      ours_s.push_back(Seconds(t0));
+      if (!report.ok()) return 3;
+      theirs = *asset;
+      theirs_s.push_back(SimplifyAll(theirs, theirs_after));
+    }
     diff::DiffOptions o;
     diff::DiffReport d_ours = diff::Diff(*asset, ours, o);
     diff::DiffReport d_theirs = diff::Diff(*asset, theirs, o);
     std::printf("| %s | %llu | %llu | %.4f | %.2g | %llu | %.4f | %.2g |\n",
                 path.substr(path.find_last_of('/') + 1).c_str(),
                 static_cast<unsigned long long>(report->triangles_before),
-                static_cast<unsigned long long>(report->triangles_after), ours_s,
+                static_cast<unsigned long long>(report->triangles_after), Median(ours_s),
                 d_ours.hausdorff / d_ours.diagonal, static_cast<unsigned long long>(theirs_after),
-                theirs_s, d_theirs.hausdorff / d_theirs.diagonal);
+                Median(theirs_s), d_theirs.hausdorff / d_theirs.diagonal);
   }
   return 0;
 }
