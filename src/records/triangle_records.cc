@@ -358,6 +358,37 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
           const std::uint64_t upper = std::max(corner[3 * r + e], corner[3 * r + (e + 1) % 3]);
           edges[--start[lower(r, e)]] = upper << 32 | (3 * r + e);
         }
+    // The merge conditions of neighbours x (of the lower record) and y: attributes
+    // continuous (same class at both ends: x's corner e sits where y's f+1; the class
+    // includes the skin, and a record's corners share one), one 3DS smoothing mask (a
+    // region keeps one), the same plane and the same facing.
+    auto mergeable = [&](std::uint32_t x, std::uint32_t y) {
+      const std::uint32_t r = x / 3, e = x % 3, f = y % 3;
+      if (g.attributes[idx[x]] != g.attributes[idx[y - f + (f + 1) % 3]] ||
+          g.attributes[idx[3 * r + (e + 1) % 3]] != g.attributes[idx[y]] ||
+          (!sm.smoothing_groups.empty() && sm.smoothing_groups[r] != sm.smoothing_groups[y / 3]))
+        return false;
+      const TriangleRecord &rx = set.records[r], &ry = set.records[y / 3];
+      const Vec3& p = out.positions[rx.position[e]];
+      const Vec3& q = out.positions[rx.position[(e + 1) % 3]];
+      const Vec3& c = out.positions[rx.position[(e + 2) % 3]];
+      const Vec3& d = out.positions[ry.position[(f + 2) % 3]];
+      Vec3 nx = TriangleNormal(p, q, c);
+      int axis = DominantAxis(nx);
+      if (options.exact()) {
+        if (merge::Orient3D(p, q, c, d) != 0) return false;
+      } else {
+        Vec3 ny = TriangleNormal(q, p, d);
+        double lx = std::sqrt(nx[0] * nx[0] + nx[1] * nx[1] + nx[2] * nx[2]);
+        double ly = std::sqrt(ny[0] * ny[0] + ny[1] * ny[1] + ny[2] * ny[2]);
+        double cosang = (nx[0] * ny[0] + nx[1] * ny[1] + nx[2] * ny[2]) / (lx * ly);
+        if (!(cosang >= cos_limit - 1e-15)) return false;
+      }
+      // Same facing: c and d on opposite sides of P->Q in the plane.
+      return merge::Orient2D(Project(p, axis), Project(q, axis), Project(c, axis)) *
+                 merge::Orient2D(Project(p, axis), Project(q, axis), Project(d, axis)) <
+             0;
+    };
     for (std::size_t p = 0; p + 1 < start.size(); ++p) {
       std::uint64_t* const b = edges.data() + start[p];
       const std::size_t count = start[p + 1] - start[p];
@@ -376,54 +407,14 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
                               y = static_cast<std::uint32_t>(b[i + 1]);
           // Opposite directions (they start at different ends), two records.
           if (corner[x] != corner[y] && x / 3 != y / 3) {
-            set.records[x / 3].neighbour[x % 3] = y;
-            set.records[y / 3].neighbour[y % 3] = x;
+            const bool m = mergeable(x, y);
+            TriangleRecord &rx = set.records[x / 3], &ry = set.records[y / 3];
+            rx.neighbour[x % 3] = y;
+            ry.neighbour[y % 3] = x;
+            rx.mergeable[x % 3] = ry.mergeable[y % 3] = m;
           }
         }
         i = j;
-      }
-    }
-    // Merge conditions per matched pair.
-    for (std::uint32_t r = 0; r < n; ++r) {
-      TriangleRecord& rx = set.records[r];
-      for (std::uint32_t e = 0; e < 3; ++e) {
-        if (!rx.has_neighbour(e)) continue;
-        std::uint32_t y = rx.neighbour[e];
-        if (y / 3 < r) {
-          rx.mergeable[e] = set.records[y / 3].mergeable[y % 3];
-          continue;
-        }
-        const TriangleRecord& ry = set.records[y / 3];
-        std::uint32_t f = y % 3;
-        // Attributes continuous: same class at both ends (x's corner e sits where y's f+1).
-        // The class includes the skin, and a record's corners share one: same skin too.
-        bool ok =
-            g.attributes[idx[3 * r + e]] == g.attributes[idx[y - f + (f + 1) % 3]] &&
-            g.attributes[idx[3 * r + (e + 1) % 3]] == g.attributes[idx[y]] &&
-            // 3DS smoothing groups: one mask per face, so a region keeps one.
-            (sm.smoothing_groups.empty() || sm.smoothing_groups[r] == sm.smoothing_groups[y / 3]);
-        if (ok) {
-          const Vec3& p = out.positions[rx.position[e]];
-          const Vec3& q = out.positions[rx.position[(e + 1) % 3]];
-          const Vec3& c = out.positions[rx.position[(e + 2) % 3]];
-          const Vec3& d = out.positions[ry.position[(f + 2) % 3]];
-          Vec3 nx = TriangleNormal(p, q, c);
-          int axis = DominantAxis(nx);
-          if (options.exact()) {
-            ok = merge::Orient3D(p, q, c, d) == 0;
-          } else {
-            Vec3 ny = TriangleNormal(q, p, d);
-            double lx = std::sqrt(nx[0] * nx[0] + nx[1] * nx[1] + nx[2] * nx[2]);
-            double ly = std::sqrt(ny[0] * ny[0] + ny[1] * ny[1] + ny[2] * ny[2]);
-            double cosang = (nx[0] * ny[0] + nx[1] * ny[1] + nx[2] * ny[2]) / (lx * ly);
-            ok = cosang >= cos_limit - 1e-15;
-          }
-          // Same facing: c and d on opposite sides of P->Q in the plane.
-          ok = ok && merge::Orient2D(Project(p, axis), Project(q, axis), Project(c, axis)) *
-                             merge::Orient2D(Project(p, axis), Project(q, axis), Project(d, axis)) <
-                         0;
-        }
-        rx.mergeable[e] = ok;
       }
     }
     // Regions.
