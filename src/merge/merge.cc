@@ -187,7 +187,7 @@ void Optimizer::Prepare(RegionWork& w) {
         slot_of_[p] = static_cast<std::uint32_t>(distinct_.size());
         distinct_.push_back({p, v});
       } else if (std::uint32_t& first = distinct_[slot_of_[p]].second; first != v) {
-        seam = seam || g.attributes[first] != g.attributes[v];
+        seam = seam || !g.SameAttributes(first, v);
         first = std::min(first, v);
       }
       if (t.has_neighbour(static_cast<int>(k)) &&
@@ -444,6 +444,7 @@ Result<MergeReport> Optimizer::Run() {
   records::RecordOptions ro;
   ro.angle_degrees = options_.angle_degrees;
   ro.distance = options_.distance;
+  ro.threads = options_.threads;
   ASSIGN_OR_RETURN(rec_, records::BuildRecords(asset_, ro));
   const std::size_t np = rec_.positions.size();
   incident_total_.assign(np, 0);

@@ -19,6 +19,7 @@ struct MergeOptions {
   // largest deviation introduced.
   double angle_degrees = 0;
   double distance = 0;
+  int threads = 0;  // 0: one per core (big meshes only; the result does not depend on it)
 };
 
 struct SkippedRegion {

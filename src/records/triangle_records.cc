@@ -5,12 +5,14 @@
 #include "records/triangle_records.h"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstring>
 #include <map>
 #include <numbers>
 #include <numeric>
+#include <thread>
 #include <unordered_map>
 
 #include "merge/triangulate.h"
@@ -28,6 +30,9 @@ std::uint64_t Mix(std::uint64_t h) {
   h *= 0xC4CEB9FE1A85EC53ull;
   return h ^ (h >> 33);
 }
+
+// Below this many indices in all, the records are built on one thread.
+constexpr std::size_t kParallelIndices = 60000;
 
 // Open addressing over dense ids (no node per entry): the caller gives each key's hash and
 // says whether a stored id has the key.
@@ -170,7 +175,6 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       all_vertices += vd->vertex_count;
   IdTable welded(all_vertices);
   out.positions.reserve(all_vertices);  // reserved pages cost nothing until written
-  std::uint32_t classes = 0;
   std::map<std::vector<std::pair<std::uint16_t, std::uint32_t>>, std::uint32_t> skins;
   out.geometries.resize(asset.submeshes.size() + 1);
   for (std::size_t t = 0; t < out.geometries.size(); ++t) {
@@ -190,7 +194,6 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     GeometryRecords& g = out.geometries[t];
     g.present = true;
     g.position.resize(vd->vertex_count);
-    g.attributes.resize(vd->vertex_count);
     // Skins: sorted (bone, weight bits) per vertex.
     const std::vector<model::BoneAssignment>& bas =
         t == 0 ? asset.shared_bone_assignments : asset.submeshes[t - 1].bone_assignments;
@@ -207,11 +210,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       }
     }
     // Direct access to each element (the buffers were checked complete above).
-    struct Column {
-      const std::uint8_t* base;
-      std::size_t stride, size;
-      const std::uint8_t* at(std::uint32_t v) const { return base + stride * v; }
-    };
+    using Column = GeometryRecords::Column;
     auto column = [&](const model::VertexElement& e) {
       const model::VertexBuffer* b = vd->FindBuffer(e.source);
       return Column{b->data.data() + e.offset, b->vertex_size, model::TypeInfo(e.type).size};
@@ -237,49 +236,26 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       if (id == out.positions.size()) out.positions.push_back({p[0], p[1], p[2]});
       g.position[v] = id;
     }
-    // Attribute classes: equal bytes of every element but the position, and equal skins,
-    // share an id.
-    std::vector<Column> others;
     for (const model::VertexElement& e : vd->elements)
-      if (&e != pos) others.push_back(column(e));
-    auto hash_of = [&](std::uint32_t v) {
-      std::uint64_t h = g.SkinOf(v);
-      for (const Column& e : others) {
-        const std::uint8_t* b = e.at(v);
-        const std::size_t size = e.size;
-        std::size_t i = 0;
-        for (; i + 4 <= size; i += 4) {
-          std::uint32_t w;
-          std::memcpy(&w, b + i, 4);
-          h = Mix(h ^ w);
-        }
-        for (; i < size; ++i) h = Mix(h ^ b[i]);
-      }
-      return h;
-    };
-    auto equal = [&](std::uint32_t x, std::uint32_t y) {
-      if (g.SkinOf(x) != g.SkinOf(y)) return false;
-      for (const Column& e : others)
-        if (std::memcmp(e.at(x), e.at(y), e.size) != 0) return false;
-      return true;
-    };
-    IdTable table(vd->vertex_count);
-    for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
-      const std::uint32_t first =
-          table.FindOrInsert(hash_of(v), v, [&](std::uint32_t other) { return equal(other, v); });
-      g.attributes[v] = first == v ? classes++ : g.attributes[first];
-    }
+      if (&e != pos) g.others.push_back(column(e));
     MarkMoving(asset, static_cast<std::uint16_t>(t), *vd, *pos, g.moves);
   }
 
   const double cos_limit = std::cos(options.angle_degrees * std::numbers::pi / 180.0);
-  // Scratch of the edge matching, reused by every submesh.
+  // Per submesh, independently (in parallel for big meshes): records, neighbours, regions.
   constexpr std::uint32_t kNoLocal = 0xFFFFFFFFu;
-  std::vector<std::uint32_t> local(out.positions.size(), kNoLocal), seen, corner, start;
-  std::vector<std::uint64_t> edges;
-  for (std::uint32_t s = 0; s < asset.submeshes.size(); ++s) {
+  struct Scratch {  // of the edge matching, reused from submesh to submesh
+    std::vector<std::uint32_t> local, seen, corner, start;
+    std::vector<std::uint64_t> edges;
+  };
+  out.submeshes.resize(asset.submeshes.size());
+  auto build = [&](std::uint32_t s, Scratch& scratch) {
+    std::vector<std::uint32_t>&local = scratch.local, &seen = scratch.seen,
+    &corner = scratch.corner, &start = scratch.start;
+    std::vector<std::uint64_t>& edges = scratch.edges;
+    if (local.empty()) local.assign(out.positions.size(), kNoLocal);
     const model::SubMesh& sm = asset.submeshes[s];
-    TriangleRecordSet& set = out.submeshes.emplace_back();
+    TriangleRecordSet& set = out.submeshes[s];
     set.submesh = s;
     set.target = sm.use_shared_vertices ? 0 : static_cast<std::uint16_t>(s + 1);
     const GeometryRecords& g = out.geometries[set.target];
@@ -294,7 +270,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
               sm.smoothing_groups.size() != sm.index.indices.size() / 3) ||
              (!sm.face_flags.empty() && sm.face_flags.size() != sm.index.indices.size() / 3))
       set.skip_reason = "per-face 3DS smoothing groups / flags do not match the triangles";
-    if (!set.skip_reason.empty()) continue;
+    if (!set.skip_reason.empty()) return;
     const std::vector<std::uint32_t>& idx = sm.index.indices;
     const std::size_t n = idx.size() / 3;
     set.records.resize(n);
@@ -359,13 +335,13 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
           edges[--start[lower(r, e)]] = upper << 32 | (3 * r + e);
         }
     // The merge conditions of neighbours x (of the lower record) and y: attributes
-    // continuous (same class at both ends: x's corner e sits where y's f+1; the class
-    // includes the skin, and a record's corners share one), one 3DS smoothing mask (a
+    // continuous (the same attributes and skin at both ends: x's corner e sits where y's
+    // f+1; a record's corners share one skin), one 3DS smoothing mask (a
     // region keeps one), the same plane and the same facing.
     auto mergeable = [&](std::uint32_t x, std::uint32_t y) {
       const std::uint32_t r = x / 3, e = x % 3, f = y % 3;
-      if (g.attributes[idx[x]] != g.attributes[idx[y - f + (f + 1) % 3]] ||
-          g.attributes[idx[3 * r + (e + 1) % 3]] != g.attributes[idx[y]] ||
+      if (!g.SameAttributes(idx[x], idx[y - f + (f + 1) % 3]) ||
+          !g.SameAttributes(idx[3 * r + (e + 1) % 3], idx[y]) ||
           (!sm.smoothing_groups.empty() && sm.smoothing_groups[r] != sm.smoothing_groups[y / 3]))
         return false;
       const TriangleRecord &rx = set.records[r], &ry = set.records[y / 3];
@@ -497,7 +473,29 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       for (std::uint32_t e = 0; e < 3; ++e)
         if (rec.mergeable[e] && set.records[rec.neighbour[e] / 3].region != rec.region)
           rec.mergeable[e] = false;
-  }
+  };
+  // Biggest submeshes first, taken by whichever thread is free: the result does not depend
+  // on the schedule. Threads only where they pay for their start.
+  std::vector<std::uint32_t> order(asset.submeshes.size());
+  std::iota(order.begin(), order.end(), 0u);
+  auto size_of = [&](std::uint32_t s) { return asset.submeshes[s].index.indices.size(); };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return size_of(a) > size_of(b); });
+  std::size_t indices = 0;
+  for (const model::SubMesh& sm : asset.submeshes) indices += sm.index.indices.size();
+  unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads)
+                                         : std::max(1u, std::thread::hardware_concurrency());
+  threads = std::min<unsigned>({threads, 16u, static_cast<unsigned>(order.size())});
+  if (indices < kParallelIndices) threads = 1;
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    Scratch scratch;
+    for (std::size_t k; (k = next.fetch_add(1)) < order.size();) build(order[k], scratch);
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
   return out;
 }
 

@@ -4,7 +4,9 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <string>
 #include <vector>
@@ -21,20 +23,37 @@ namespace meshpress::records {
 struct RecordOptions {
   double angle_degrees = 0;
   double distance = 0;
+  int threads = 0;  // submeshes built in parallel by this many threads; 0: one per core
   bool exact() const { return angle_degrees <= 0 && distance <= 0; }
 };
 
 // Per vertex of one geometry (the shared one or a submesh's own).
 struct GeometryRecords {
   bool present = false;
-  std::vector<std::uint32_t> position;    // welded position id (asset-wide)
-  std::vector<std::uint32_t> attributes;  // equal ids: identical bytes of every element but
-                                          // the position, and identical bone assignments
-  std::vector<std::uint32_t> skin;        // bone-assignment set id, 0 = none (empty: none)
-  std::vector<std::uint8_t> moves;        // 1 when a pose or a morph keyframe moves it
-                                          // (empty: nothing moves)
+  std::vector<std::uint32_t> position;  // welded position id (asset-wide)
+  std::vector<std::uint32_t> skin;      // bone-assignment set id, 0 = none (empty: none)
+  std::vector<std::uint8_t> moves;      // 1 when a pose or a morph keyframe moves it
+                                        // (empty: nothing moves)
+  // Every element but the position, in the asset's vertex buffers (valid while those are
+  // unchanged).
+  struct Column {
+    const std::uint8_t* base;
+    std::size_t stride, size;
+    const std::uint8_t* at(std::uint32_t v) const { return base + stride * v; }
+  };
+  std::vector<Column> others;
+
   std::uint32_t SkinOf(std::uint32_t v) const { return skin.empty() ? 0 : skin[v]; }
   bool Moves(std::uint32_t v) const { return !moves.empty() && moves[v] != 0; }
+  // Vertices v and w have identical bytes in every element but the position, and identical
+  // bone assignments.
+  bool SameAttributes(std::uint32_t v, std::uint32_t w) const {
+    if (v == w) return true;
+    if (SkinOf(v) != SkinOf(w)) return false;
+    for (const Column& c : others)
+      if (std::memcmp(c.at(v), c.at(w), c.size) != 0) return false;
+    return true;
+  }
 };
 
 // One JL_triangle: three corners, three edges (corner e to corner e+1), keyed by welded

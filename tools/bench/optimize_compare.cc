@@ -145,8 +145,8 @@ int main(int argc, char** argv) {
     }
   }
   std::printf(
-      "| mesh | triangles | meshpress after | meshpress s | meshpress distance | "
-      "meshopt after | meshopt s | meshopt distance |\n| --- | --- | --- | --- | --- | --- | --- | "
+      "| mesh | triangles | meshpress after | meshpress ms | meshpress distance | "
+      "meshopt after | meshopt ms | meshopt distance |\n| --- | --- | --- | --- | --- | --- | --- | "
       "--- |\n");
   for (const std::string& path : inputs) {
     auto file = FileBytes::Open(path);
@@ -178,12 +178,12 @@ int main(int argc, char** argv) {
     diff::DiffOptions o;
     diff::DiffReport d_ours = diff::Diff(*asset, ours, o);
     diff::DiffReport d_theirs = diff::Diff(*asset, theirs, o);
-    std::printf("| %s | %llu | %llu | %.4f | %.2g | %llu | %.4f | %.2g |\n",
+    std::printf("| %s | %llu | %llu | %.3f | %.2g | %llu | %.3f | %.2g |\n",
                 path.substr(path.find_last_of('/') + 1).c_str(),
                 static_cast<unsigned long long>(report->triangles_before),
-                static_cast<unsigned long long>(report->triangles_after), Median(ours_s),
+                static_cast<unsigned long long>(report->triangles_after), 1e3 * Median(ours_s),
                 d_ours.hausdorff / d_ours.diagonal, static_cast<unsigned long long>(theirs_after),
-                Median(theirs_s), d_theirs.hausdorff / d_theirs.diagonal);
+                1e3 * Median(theirs_s), d_theirs.hausdorff / d_theirs.diagonal);
   }
   return 0;
 }
