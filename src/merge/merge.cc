@@ -19,6 +19,7 @@
 #include <unordered_set>
 
 #include "base/json.h"
+#include "base/parallel.h"
 #include "merge/triangulate.h"
 #include "model/vertex_format.h"
 #include "records/triangle_records.h"
@@ -41,6 +42,9 @@ Point2 Project(const Vec3& p, int axis) { return {p[(axis + 1) % 3], p[(axis + 2
 double Area2(const Point2& a, const Point2& b, const Point2& c) {
   return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
+
+// Below this many triangles to re-triangulate, one thread does it.
+constexpr std::size_t kParallelRecords = 2000;
 
 struct BoundaryInfo {
   std::uint32_t in_count = 0, out_count = 0;
@@ -499,6 +503,8 @@ Result<MergeReport> Optimizer::Run() {
   for (int iteration = 0;; ++iteration) {
     ComputeRemovable();
     bool new_failure = false;
+    std::vector<RegionWork*> todo;
+    std::size_t todo_records = 0;
     for (RegionWork& w : work_) {
       if (w.failed) continue;
       std::uint64_t sig = 0;
@@ -510,9 +516,14 @@ Result<MergeReport> Optimizer::Run() {
       }
       if (w.has_result && sig == w.removal_signature) continue;
       w.removal_signature = sig;
-      Triangulate(w);
-      new_failure = new_failure || w.failed;
+      todo.push_back(&w);
+      todo_records += w.records.size();
     }
+    // Each region's triangulation reads the shared tables and writes only its own work.
+    const unsigned threads =
+        todo_records < kParallelRecords ? 1 : ThreadCount(options_.threads, todo.size());
+    ParallelFor(todo.size(), threads, [&](std::size_t i, unsigned) { Triangulate(*todo[i]); });
+    for (const RegionWork* w : todo) new_failure = new_failure || w->failed;
     if (!new_failure) break;
   }
   // Report.

@@ -5,16 +5,15 @@
 #include "records/triangle_records.h"
 
 #include <algorithm>
-#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstring>
 #include <map>
 #include <numbers>
 #include <numeric>
-#include <thread>
 #include <unordered_map>
 
+#include "base/parallel.h"
 #include "merge/triangulate.h"
 #include "model/vertex_format.h"
 
@@ -483,19 +482,11 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
                    [&](std::uint32_t a, std::uint32_t b) { return size_of(a) > size_of(b); });
   std::size_t indices = 0;
   for (const model::SubMesh& sm : asset.submeshes) indices += sm.index.indices.size();
-  unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads)
-                                         : std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min<unsigned>({threads, 16u, static_cast<unsigned>(order.size())});
-  if (indices < kParallelIndices) threads = 1;
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    Scratch scratch;
-    for (std::size_t k; (k = next.fetch_add(1)) < order.size();) build(order[k], scratch);
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+  const unsigned threads =
+      indices < kParallelIndices ? 1 : ThreadCount(options.threads, order.size());
+  std::vector<Scratch> scratch(threads);
+  ParallelFor(order.size(), threads,
+              [&](std::size_t k, unsigned worker) { build(order[k], scratch[worker]); });
   return out;
 }
 
