@@ -4,8 +4,8 @@
 // from its input, measured the same way for both (meshpress diff's symmetric Hausdorff
 // distance, relative to the diagonal). Optionally writes each input as OBJ for Blender
 // (tools/bench/blender_dissolve.py). Markdown on stdout.
-//   optimize_compare [--obj DIR] [--runs N] MESH...   (in-process seconds: median of N runs,
-//   default 5, the two tools alternating)
+//   optimize_compare [--obj DIR] [--runs N] MESH...   (in-process milliseconds: median of N
+//   runs, default 5, the tools alternating; meshpress with one thread per core and with one)
 #include <meshoptimizer.h>
 
 #include <algorithm>
@@ -145,9 +145,11 @@ int main(int argc, char** argv) {
     }
   }
   std::printf(
-      "| mesh | triangles | meshpress after | meshpress ms | meshpress distance | "
-      "meshopt after | meshopt ms | meshopt distance |\n| --- | --- | --- | --- | --- | --- | --- | "
-      "--- |\n");
+      "| mesh | triangles | meshpress after | meshpress ms | meshpress ms, 1 thread | "
+      "meshpress distance | "
+      "meshopt after | meshopt ms | meshopt distance |\n| --- | --- | --- | --- | --- | --- | --- "
+      "| "
+      "--- | --- |\n");
   for (const std::string& path : inputs) {
     auto file = FileBytes::Open(path);
     if (!file.ok()) return 2;
@@ -163,7 +165,7 @@ int main(int argc, char** argv) {
     }
     // Alternating runs on fresh copies (copying not timed); the median of each.
     model::Asset ours, theirs;
-    std::vector<double> ours_s, theirs_s;
+    std::vector<double> ours_s, ours1_s, theirs_s;
     Result<merge::MergeReport> report = merge::MergeReport{};
     std::uint64_t theirs_after = 0;
     for (int k = 0; k < runs; ++k) {
@@ -172,18 +174,23 @@ int main(int argc, char** argv) {
       report = merge::Optimize(ours, {}, diag);
       ours_s.push_back(Seconds(t0));
       if (!report.ok()) return 3;
+      model::Asset one = *asset;
+      t0 = Clock::now();
+      if (!merge::Optimize(one, {.threads = 1}, diag).ok()) return 3;
+      ours1_s.push_back(Seconds(t0));
       theirs = *asset;
       theirs_s.push_back(SimplifyAll(theirs, theirs_after));
     }
     diff::DiffOptions o;
     diff::DiffReport d_ours = diff::Diff(*asset, ours, o);
     diff::DiffReport d_theirs = diff::Diff(*asset, theirs, o);
-    std::printf("| %s | %llu | %llu | %.3f | %.2g | %llu | %.3f | %.2g |\n",
+    std::printf("| %s | %llu | %llu | %.3f | %.3f | %.2g | %llu | %.3f | %.2g |\n",
                 path.substr(path.find_last_of('/') + 1).c_str(),
                 static_cast<unsigned long long>(report->triangles_before),
                 static_cast<unsigned long long>(report->triangles_after), 1e3 * Median(ours_s),
-                d_ours.hausdorff / d_ours.diagonal, static_cast<unsigned long long>(theirs_after),
-                1e3 * Median(theirs_s), d_theirs.hausdorff / d_theirs.diagonal);
+                1e3 * Median(ours1_s), d_ours.hausdorff / d_ours.diagonal,
+                static_cast<unsigned long long>(theirs_after), 1e3 * Median(theirs_s),
+                d_theirs.hausdorff / d_theirs.diagonal);
   }
   return 0;
 }
