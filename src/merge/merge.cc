@@ -43,8 +43,9 @@ double Area2(const Point2& a, const Point2& b, const Point2& c) {
   return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
 
-// Below this many triangles to re-triangulate, one thread does it.
-constexpr std::size_t kParallelRecords = 2000;
+// Below this many triangles or regions to re-triangulate, one thread does it (a few big
+// regions do not balance, and a thread costs more than small work).
+constexpr std::size_t kParallelRecords = 2000, kParallelRegions = 32;
 
 struct BoundaryInfo {
   std::uint32_t in_count = 0, out_count = 0;
@@ -520,8 +521,9 @@ Result<MergeReport> Optimizer::Run() {
       todo_records += w.records.size();
     }
     // Each region's triangulation reads the shared tables and writes only its own work.
-    const unsigned threads =
-        todo_records < kParallelRecords ? 1 : ThreadCount(options_.threads, todo.size());
+    const unsigned threads = todo_records < kParallelRecords || todo.size() < kParallelRegions
+                                 ? 1
+                                 : ThreadCount(options_.threads, todo.size());
     ParallelFor(todo.size(), threads, [&](std::size_t i, unsigned) { Triangulate(*todo[i]); });
     for (const RegionWork* w : todo) new_failure = new_failure || w->failed;
     if (!new_failure) break;
