@@ -43,9 +43,10 @@ double Area2(const Point2& a, const Point2& b, const Point2& c) {
   return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
 
-// Below this many triangles or regions to re-triangulate, one thread does it (a few big
-// regions do not balance, and a thread costs more than small work).
-constexpr std::size_t kParallelRecords = 2000, kParallelRegions = 32;
+// Below this many triangles or regions to re-triangulate, one thread does it: a few big
+// regions do not balance, and a second thread costs its start and a fresh malloc arena
+// (page faults), more than small work gains (the bogie sample's 6,700 triangles lose).
+constexpr std::size_t kParallelRecords = 20000, kParallelRegions = 32;
 
 struct BoundaryInfo {
   std::uint32_t in_count = 0, out_count = 0;
