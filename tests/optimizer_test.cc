@@ -213,6 +213,30 @@ TEST(Optimizer, FaceWithHoleAndRing) {
   EXPECT_EQ(o.report.lower_bound_triangles, 8u);
 }
 
+// Regions of two triangles: a plain quad is already minimal (settled without region work),
+// but where a corner of the shared edge lies straight between the two other corners the pair
+// is one triangle.
+TEST(Optimizer, PairsOfTrianglesMergeOnlyAroundAStraightCorner) {
+  auto p = [](float x, float y) { return C(x, y, 0, x, y); };
+  model::Asset quad = Build([&](MeshBuilder& mb) { mb.Quad(p(0, 0), p(1, 0), p(1, 1), p(0, 1)); });
+  Outcome q = Optimized(quad);
+  ExpectExact(q);
+  EXPECT_EQ(q.report.regions, 1u);
+  EXPECT_EQ(q.report.regions_unchanged, 1u);
+  EXPECT_EQ(q.report.triangles_after, 2u);
+  EXPECT_EQ(q.report.lower_bound_triangles, 2u);
+  // x = (m, top, left) and y = (top, m, right), m halfway between left and right.
+  model::Asset straight = Build([&](MeshBuilder& mb) {
+    mb.Triangle(p(1, 0), p(1, 1), p(0, 0));
+    mb.Triangle(p(1, 1), p(1, 0), p(2, 0));
+  });
+  Outcome s = Optimized(straight);
+  ExpectExact(s);
+  EXPECT_EQ(s.report.regions_merged, 1u);
+  EXPECT_EQ(s.report.triangles_after, 1u);
+  EXPECT_EQ(s.report.vertices_after, 3u);
+}
+
 TEST(Optimizer, TwoFacesTouchingAtOneVertex) {
   model::Asset a = Build([](MeshBuilder& mb) {
     for (int i = 0; i < 2; ++i)
