@@ -11,12 +11,14 @@
 
 namespace meshpress {
 
-// Threads for `requested` (0: one per core), at most 16 and at most `items`.
+inline constexpr std::size_t kMaxThreads = 16;
+
+// Threads for `requested` (0: one per core), at most kMaxThreads and at most `items`.
 inline unsigned ThreadCount(int requested, std::size_t items) {
   unsigned t = requested > 0 ? static_cast<unsigned>(requested)
                              : std::max(1u, std::thread::hardware_concurrency());
-  return static_cast<unsigned>(
-      std::clamp<std::size_t>(std::min<std::size_t>(t, 16), 1, std::max<std::size_t>(items, 1)));
+  return static_cast<unsigned>(std::clamp<std::size_t>(std::min<std::size_t>(t, kMaxThreads), 1,
+                                                       std::max<std::size_t>(items, 1)));
 }
 
 // Calls fn(i, worker) for every i in [0, n), on `threads` threads (the caller's one of them,

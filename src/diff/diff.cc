@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <thread>
 #include <unordered_set>
 
+#include "base/parallel.h"
 #include "diff/bvh.h"
 #include "model/vertex_format.h"
 
@@ -148,19 +148,13 @@ class SideQuery {
   }
 
   SideStats Run() {
-    int threads =
-        o_.threads > 0 ? o_.threads : static_cast<int>(std::thread::hardware_concurrency());
-    threads = std::clamp(threads, 1, 16);
-    std::vector<SideStats> parts(static_cast<std::size_t>(threads));
-    std::vector<std::thread> pool;
+    // One fixed range per thread, so the sums combine in the same order on every run.
+    const std::size_t threads = ThreadCount(o_.threads, kMaxThreads);
+    std::vector<SideStats> parts(threads);
     const std::size_t n = from_.triangles.size();
-    for (int t = 0; t < threads; ++t)
-      pool.emplace_back([&, t] {
-        std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
-        std::size_t end = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
-        Range(begin, end, parts[static_cast<std::size_t>(t)]);
-      });
-    for (std::thread& th : pool) th.join();
+    ParallelFor(threads, static_cast<unsigned>(threads), [&](std::size_t t, unsigned) {
+      Range(n * t / threads, n * (t + 1) / threads, parts[t]);
+    });
     SideStats all;
     all.submesh_max.assign(from_.submeshes.size(), 0);
     all.attr.assign(from_.submeshes.size(), {0, 0, 0});
