@@ -488,6 +488,7 @@ Grid GridOf(const draco::PointAttribute& a, int id, const Quantization& q) {
     g.min.assign(q.position_origin, q.position_origin + 3);
     g.range = q.position_range;
   } else if (!FloatNonPosition(a)) {
+    // stored as it is (kNone)
   } else if (a.attribute_type() == GeometryAttribute::NORMAL) {
     g.kind = Grid::kOctahedron;
     g.bits = q.normal_bits;

@@ -157,7 +157,7 @@ void Optimizer::Prepare(RegionWork& w) {
     w.axis = DominantAxis(n);
     w.sign = Orient2D(Project(P[t.position[0]], w.axis), Project(P[t.position[1]], w.axis),
                       Project(P[t.position[2]], w.axis));
-    if (options_.angle_degrees == 0 && options_.distance == 0) {
+    if (options_.exact()) {
       w.deviation = 0;
     } else {
       double len = std::sqrt(best);
@@ -321,12 +321,12 @@ bool Optimizer::Through(const RegionWork& w, std::size_t i) const {
 bool Optimizer::PinIfMinimalPair(const TriangleRecordSet& set,
                                  std::span<const std::uint32_t> region) {
   // Exact mode only: with tolerances the pair is not coplanar, and the full analysis decides.
-  if (region.size() != 2 || options_.angle_degrees != 0 || options_.distance != 0) return false;
+  if (region.size() != 2 || !options_.exact()) return false;
   // Two triangles x = (p, q, c) and y = (q, p, d) share the edge p-q (one edge only: two
   // would make them one triangle reversed, which does not face the same way), so the region
   // is the quad p-d-q-c with four distinct corners, at its lower bound of two triangles
   // unless p or q lies straight between c and d. Its seam, fold and attribute checks cannot
-  // fail (the shared edge's ends have one attribute class, the pair faces one way).
+  // fail (the shared edge's ends have identical attributes, the pair faces one way).
   const TriangleRecord& x = set.records[region[0]];
   int e = 0;
   while (e < 3 && !(x.mergeable[e] && x.neighbour[e] / 3 == region[1])) ++e;

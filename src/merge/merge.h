@@ -20,6 +20,7 @@ struct MergeOptions {
   double angle_degrees = 0;
   double distance = 0;
   int threads = 0;  // 0: one per core (big meshes only; the result does not depend on it)
+  bool exact() const { return angle_degrees <= 0 && distance <= 0; }
 };
 
 struct SkippedRegion {

@@ -461,11 +461,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       set.records[r].region = region_of_root[rt];
       set.group2.push_back(r);
     }
-    {
-      std::vector<std::int32_t> region_of_record(n);
-      for (std::uint32_t r = 0; r < n; ++r) region_of_record[r] = set.records[r].region;
-      set.regions.Assign(region_of_record, regions);
-    }
+    set.regions.Assign(set.records, regions);
     // In tolerance mode a neighbour may be mergeable yet in another region: not an interior
     // edge then.
     for (TriangleRecord& rec : set.records)
@@ -490,16 +486,15 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
   return out;
 }
 
-void RegionList::Assign(const std::vector<std::int32_t>& region_of_record, std::uint32_t regions) {
+void RegionList::Assign(const std::vector<TriangleRecord>& records, std::uint32_t regions) {
   start_.assign(std::size_t{regions} + 1, 0);
-  for (std::int32_t k : region_of_record)
-    if (k >= 0) ++start_[static_cast<std::size_t>(k) + 1];
+  for (const TriangleRecord& rec : records)
+    if (rec.region >= 0) ++start_[static_cast<std::size_t>(rec.region) + 1];
   for (std::size_t k = 1; k < start_.size(); ++k) start_[k] += start_[k - 1];
   records_.resize(start_.back());
   std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
-  for (std::uint32_t r = 0; r < region_of_record.size(); ++r)
-    if (region_of_record[r] >= 0)
-      records_[next[static_cast<std::size_t>(region_of_record[r])]++] = r;
+  for (std::uint32_t r = 0; r < records.size(); ++r)
+    if (records[r].region >= 0) records_[next[static_cast<std::size_t>(records[r].region)]++] = r;
 }
 
 std::vector<std::vector<std::uint32_t>> BoundaryLoops(const TriangleRecordSet& set,

@@ -79,7 +79,7 @@ class RegionList {
     return {records_.data() + start_[k], start_[k + 1] - start_[k]};
   }
   // Builds the list from each record's region (-1: none) and the region count.
-  void Assign(const std::vector<std::int32_t>& region_of_record, std::uint32_t regions);
+  void Assign(const std::vector<TriangleRecord>& records, std::uint32_t regions);
 
  private:
   std::vector<std::uint32_t> start_;  // region k's records: records_[start_[k], start_[k+1])
