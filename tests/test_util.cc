@@ -25,8 +25,13 @@ fs::path SharedDir() { return fs::path(MESHPRESS_SHARED_DIR); }
 
 std::vector<fs::path> CorpusFiles(const std::string& sub) {
   std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(SharedDir() / "corpus" / sub))
-    if (e.is_regular_file()) files.push_back(e.path());
+  // Called while test suites are instantiated (also by the build's test discovery): no
+  // corpus gives no files, which the corpus count tests and gtest's check for suites without
+  // parameters report as failures, instead of aborting the build.
+  std::error_code ec;
+  for (fs::directory_iterator it(SharedDir() / "corpus" / sub, ec), end; !ec && it != end;
+       it.increment(ec))
+    if (it->is_regular_file()) files.push_back(it->path());
   std::sort(files.begin(), files.end());
   return files;
 }

@@ -11,7 +11,7 @@ namespace meshpress::testing {
 
 // ../shared beside the project (set by CMake).
 std::filesystem::path SharedDir();
-// Sorted paths of the regular files in ../shared/corpus/<sub>.
+// Sorted paths of the regular files in ../shared/corpus/<sub> (none when it is missing).
 std::vector<std::filesystem::path> CorpusFiles(const std::string& sub);
 std::filesystem::path CorpusFile(const std::string& sub, const std::string& name);
 
