@@ -14,6 +14,7 @@ option(MESHPRESS_WERROR "Treat warnings as errors" OFF)
 option(MESHPRESS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MESHPRESS_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(MESHPRESS_TESTS "Build the tests" ON)
+option(MESHPRESS_BENCH "Build the benchmark helpers (tools/bench)" ON)
 
 # Warnings for our own targets (third-party headers are included as SYSTEM).
 add_library(meshpress_warnings INTERFACE)

@@ -10,6 +10,9 @@ add_executable(meshpress
   meshpress/cmd_records.cc
 )
 target_compile_definitions(meshpress PRIVATE MESHPRESS_VERSION="${PROJECT_VERSION}")
+# One translation unit: every command includes CLI11, whose header-only templates dominate the
+# compile time (about 30 s per file under ASan+UBSan); compiled together they cost one file's.
+set_target_properties(meshpress PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 target_link_libraries(meshpress PRIVATE meshpress::formats meshpress::core meshpress_warnings
@@ -19,4 +22,6 @@ if(MESHPRESS_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-add_subdirectory(bench)
+if(MESHPRESS_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -31,7 +31,7 @@ clang-format --dry-run --Werror "${sources[@]}"
 
 step "build (ASan+UBSan)"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
-  -DMESHPRESS_WERROR=ON -DMESHPRESS_SANITIZE=ON >/dev/null
+  -DMESHPRESS_WERROR=ON -DMESHPRESS_SANITIZE=ON -DMESHPRESS_BENCH=OFF >/dev/null
 cmake --build build-asan -j "$jobs"
 
 step "tests (ASan+UBSan)"
@@ -40,8 +40,8 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
 
 step "fuzz (${fuzz_seconds} s per target)"
 CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DMESHPRESS_FUZZ=ON -DMESHPRESS_TESTS=OFF -DMESHPRESS_WERROR=ON >/dev/null
-cmake --build build-fuzz -j "$jobs"
+  -DMESHPRESS_FUZZ=ON -DMESHPRESS_TESTS=OFF -DMESHPRESS_BENCH=OFF -DMESHPRESS_WERROR=ON >/dev/null
+cmake --build build-fuzz -j "$jobs" --target fuzz_ogre_binary fuzz_ogre_xml fuzz_max3ds fuzz_web
 run_fuzzer() {  # name seed-folder
   local work
   work=$(mktemp -d)
