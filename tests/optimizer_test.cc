@@ -72,18 +72,20 @@ model::Asset Build(const std::function<void(MeshBuilder&)>& f) {
   return a;
 }
 
-// The orientation predicates (a double-precision filter in front of CGAL's exact ones)
-// against exact integer determinants: random points with coordinates up to 2^29, so the
-// products overflow double's mantissa, many of them exactly or nearly collinear/coplanar.
+// The orientation predicates (a double-precision filter, then for Orient3D an evaluation
+// checked exact, in front of CGAL's exact ones) against exact integer determinants: random
+// points, many of them exactly or nearly collinear/coplanar, with coordinates up to 2^29
+// (the products overflow double's mantissa: CGAL decides) and up to 2^12 scaled by 2^-10
+// (small, like float coordinates: the checked evaluation decides).
 __extension__ typedef __int128 Int128;  // exact for these determinants
 
 int Sign(Int128 v) { return v > 0 ? 1 : (v < 0 ? -1 : 0); }
 
-TEST(Predicates, SignsAreExactOnNearlyDegenerateInput) {
+void ExpectExactSigns(int bits, double scale) {
   std::uint64_t state = 12345;
   auto next = [&]() {
     state = state * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<std::int64_t>(state >> 34) - (std::int64_t{1} << 29);  // +-2^29
+    return static_cast<std::int64_t>(state >> (63 - bits)) - (std::int64_t{1} << bits);
   };
   int zero2 = 0, zero3 = 0;
   for (int i = 0; i < 200000; ++i) {
@@ -99,13 +101,13 @@ TEST(Predicates, SignsAreExactOnNearlyDegenerateInput) {
       for (int k = 0; k < 2; ++k) c[k] = a[k] + s * (b[k] - a[k]) + (k == 0 ? e : 0);
     for (int k = 0; k < 3; ++k)
       d[k] = a[k] + s * (b[k] - a[k]) + t * (c[k] - a[k]) + (i % 3 == 0 && k == 2 ? e : 0);
-    auto dbl = [](std::int64_t v) { return static_cast<double>(v); };
+    auto dbl = [&](std::int64_t v) { return static_cast<double>(v) * scale; };
     // 2D: (a - c) x (b - c).
     const Int128 det2 = static_cast<Int128>(a[0] - c[0]) * (b[1] - c[1]) -
                         static_cast<Int128>(a[1] - c[1]) * (b[0] - c[0]);
     const int o2 =
         merge::Orient2D({dbl(a[0]), dbl(a[1])}, {dbl(b[0]), dbl(b[1])}, {dbl(c[0]), dbl(c[1])});
-    ASSERT_EQ(o2, Sign(det2)) << i;
+    ASSERT_EQ(o2, Sign(det2)) << bits << " bits, case " << i;
     zero2 += o2 == 0;
     // 3D: det(b - a, c - a, d - a).
     const Int128 u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
@@ -116,12 +118,17 @@ TEST(Predicates, SignsAreExactOnNearlyDegenerateInput) {
     const int o3 =
         merge::Orient3D({dbl(a[0]), dbl(a[1]), dbl(a[2])}, {dbl(b[0]), dbl(b[1]), dbl(b[2])},
                         {dbl(c[0]), dbl(c[1]), dbl(c[2])}, {dbl(d[0]), dbl(d[1]), dbl(d[2])});
-    ASSERT_EQ(o3, Sign(det3)) << i;
+    ASSERT_EQ(o3, Sign(det3)) << bits << " bits, case " << i;
     zero3 += o3 == 0;
   }
   // The degenerate cases were really exercised.
   EXPECT_GT(zero2, 10000);
   EXPECT_GT(zero3, 10000);
+}
+
+TEST(Predicates, SignsAreExactOnNearlyDegenerateInput) {
+  ExpectExactSigns(29, 1.0);
+  ExpectExactSigns(12, 0x1p-10);
 }
 
 TEST(Records, GroupsAndRegionsOfTheHorseshoe) {

@@ -31,14 +31,6 @@ using Vec3 = std::array<double, 3>;
 using records::TriangleRecord;
 using records::TriangleRecordSet;
 
-int DominantAxis(const Vec3& n) {
-  double ax = std::fabs(n[0]), ay = std::fabs(n[1]), az = std::fabs(n[2]);
-  if (ax >= ay && ax >= az) return 0;
-  return ay >= az ? 1 : 2;
-}
-
-Point2 Project(const Vec3& p, int axis) { return {p[(axis + 1) % 3], p[(axis + 2) % 3]}; }
-
 double Area2(const Point2& a, const Point2& b, const Point2& c) {
   return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
@@ -650,8 +642,9 @@ void Optimizer::Compact() {
         lo[k] = std::min(lo[k], p[k]);
         hi[k] = std::max(hi[k], p[k]);
       }
-      radius = std::max(radius, std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]));
+      radius = std::max(radius, p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
     }
+    radius = std::sqrt(radius);  // the same as the largest root: the root is monotonic
   };
   double lo0[3], hi0[3], r0;
   box(lo0, hi0, r0, false);

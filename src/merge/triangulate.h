@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -15,14 +16,65 @@ struct Point2 {
   double x = 0, y = 0;
 };
 
+// The axis of the largest component of a normal (ties: the first), and a point's other two
+// coordinates in cyclic order: the projection along that axis keeps a triangle's winding as
+// seen from the positive axis, and is never degenerate for a non-degenerate triangle.
+// Branch-free: on mixed planes the branches of a comparison chain are unpredictable.
+inline int DominantAxis(const std::array<double, 3>& n) {
+  const double ax = std::fabs(n[0]), ay = std::fabs(n[1]), az = std::fabs(n[2]);
+  const int yz = ay >= az ? 1 : 2;
+  return (ax >= ay) & (ax >= az) ? 0 : yz;
+}
+inline Point2 Project(const std::array<double, 3>& p, int axis) {
+  static constexpr int kOthers[3][2] = {{1, 2}, {2, 0}, {0, 1}};
+  return {p[kOthers[axis][0]], p[kOthers[axis][1]]};
+}
+
+// The exact predicates below decide in doubles when the sign is certain and call these (CGAL's
+// exact predicates, in triangulate.cc) otherwise.
+int Orient2DExact(const Point2& a, const Point2& b, const Point2& c);
+int Orient3DExact(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                  const std::array<double, 3>& c, const std::array<double, 3>& d);
+
+// Both predicates first evaluate the determinant in doubles and trust its sign when it
+// exceeds Shewchuk's forward error bound for that evaluation (errboundA of "Adaptive
+// Precision Floating-Point Arithmetic and Fast Robust Geometric Predicates", 1997, which
+// covers the rounding of the differences too); otherwise, and for anything tiny enough to
+// underflow, CGAL's exact predicate decides. Inline: the records and the merge call them for
+// every triangle and every shared edge.
+inline constexpr double kOrientEpsilon = 0x1p-53;
+inline constexpr double kOrient2DBound = (3.0 + 16.0 * kOrientEpsilon) * kOrientEpsilon;
+inline constexpr double kOrient3DBound = (7.0 + 56.0 * kOrientEpsilon) * kOrientEpsilon;
+inline constexpr double kOrientTiny = 1e-290;
+
 // Sign (-1, 0, +1) of the orientation of (a, b, c): +1 counter-clockwise. Exact for any
-// finite doubles (CGAL's filtered predicates fall back to exact arithmetic).
-int Orient2D(const Point2& a, const Point2& b, const Point2& c);
-// Sign of the orientation of d against the plane through a, b, c (CGAL's convention: +1 when
-// d is on the positive side, i.e. a, b, c appear counter-clockwise seen from d... see
-// CGAL::orientation). 0 exactly when the four points are coplanar.
-int Orient3D(const std::array<double, 3>& a, const std::array<double, 3>& b,
-             const std::array<double, 3>& c, const std::array<double, 3>& d);
+// finite doubles.
+inline int Orient2D(const Point2& a, const Point2& b, const Point2& c) {
+  const double left = (a.x - c.x) * (b.y - c.y), right = (a.y - c.y) * (b.x - c.x);
+  const double det = left - right;
+  const double bound = kOrient2DBound * (std::fabs(left) + std::fabs(right));
+  if (std::fabs(det) > bound && std::fabs(det) > kOrientTiny) return det > 0 ? 1 : -1;
+  return Orient2DExact(a, b, c);
+}
+
+// Sign of the orientation of d against the plane through a, b, c: CGAL::orientation's, the
+// sign of the determinant of (b - a, c - a, d - a). 0 exactly when the four points are
+// coplanar.
+inline int Orient3D(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                    const std::array<double, 3>& c, const std::array<double, 3>& d) {
+  const double adx = b[0] - a[0], ady = b[1] - a[1], adz = b[2] - a[2];
+  const double bdx = c[0] - a[0], bdy = c[1] - a[1], bdz = c[2] - a[2];
+  const double cdx = d[0] - a[0], cdy = d[1] - a[1], cdz = d[2] - a[2];
+  const double bc1 = bdx * cdy, bc2 = cdx * bdy, ca1 = cdx * ady, ca2 = adx * cdy, ab1 = adx * bdy,
+               ab2 = bdx * ady;
+  const double det = adz * (bc1 - bc2) + bdz * (ca1 - ca2) + cdz * (ab1 - ab2);
+  const double permanent = (std::fabs(bc1) + std::fabs(bc2)) * std::fabs(adz) +
+                           (std::fabs(ca1) + std::fabs(ca2)) * std::fabs(bdz) +
+                           (std::fabs(ab1) + std::fabs(ab2)) * std::fabs(cdz);
+  if (std::fabs(det) > kOrient3DBound * permanent && std::fabs(det) > kOrientTiny)
+    return det > 0 ? 1 : -1;
+  return Orient3DExact(a, b, c, d);
+}
 
 // Constrained Delaunay triangulation of the region bounded by `segments` (pairs of indices
 // into `points`): the faces at odd nesting depth (inside the outer loops, outside the holes)

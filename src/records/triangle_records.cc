@@ -21,6 +21,8 @@ namespace meshpress::records {
 namespace {
 
 using Vec3 = std::array<double, 3>;
+using merge::DominantAxis;
+using merge::Project;
 
 std::uint64_t Mix(std::uint64_t h) {
   h ^= h >> 33;
@@ -119,14 +121,6 @@ struct UnionFind {
     if (a != b) parent[std::max(a, b)] = std::min(a, b);
   }
 };
-
-int DominantAxis(const Vec3& n) {
-  double ax = std::fabs(n[0]), ay = std::fabs(n[1]), az = std::fabs(n[2]);
-  if (ax >= ay && ax >= az) return 0;
-  return ay >= az ? 1 : 2;
-}
-
-merge::Point2 Project(const Vec3& p, int axis) { return {p[(axis + 1) % 3], p[(axis + 2) % 3]}; }
 
 }  // namespace
 
@@ -364,13 +358,20 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
                  merge::Orient2D(Project(p, axis), Project(q, axis), Project(d, axis)) <
              0;
     };
+    // Exact mode: regions are the classes of mergeable pairs, united as they are found (a
+    // class's root is its lowest record whatever the order).
+    UnionFind uf(options.exact() ? n : 0);
     for (std::size_t p = 0; p + 1 < start.size(); ++p) {
       std::uint64_t* const b = edges.data() + start[p];
       const std::size_t count = start[p + 1] - start[p];
       if (count < 2) continue;
-      if (count <= 16) {
-        for (std::size_t i = 1; i < count; ++i)
-          for (std::size_t j = i; j > 0 && b[j] < b[j - 1]; --j) std::swap(b[j], b[j - 1]);
+      if (count <= 16) {  // insertion sort, shifting (swaps of neighbours stall on stores)
+        for (std::size_t i = 1; i < count; ++i) {
+          const std::uint64_t v = b[i];
+          std::size_t j = i;
+          for (; j > 0 && v < b[j - 1]; --j) b[j] = b[j - 1];
+          b[j] = v;
+        }
       } else {
         std::sort(b, b + count);
       }
@@ -387,6 +388,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
             rx.neighbour[x % 3] = y;
             ry.neighbour[y % 3] = x;
             rx.mergeable[x % 3] = ry.mergeable[y % 3] = m;
+            if (m && options.exact()) uf.Unite(x / 3, y / 3);
           }
         }
         i = j;
@@ -396,10 +398,6 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     constexpr std::uint32_t kNone = 0xFFFFFFFFu;
     std::vector<std::uint32_t> root;
     if (options.exact()) {
-      UnionFind uf(n);
-      for (std::uint32_t r = 0; r < n; ++r)
-        for (std::uint32_t e = 0; e < 3; ++e)
-          if (set.records[r].mergeable[e]) uf.Unite(r, set.records[r].neighbour[e] / 3);
       for (std::uint32_t r = 0; r < n; ++r) uf.parent[r] = uf.Find(r);
       root = std::move(uf.parent);
     } else {
@@ -463,11 +461,12 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     }
     set.regions.Assign(set.records, regions);
     // In tolerance mode a neighbour may be mergeable yet in another region: not an interior
-    // edge then.
-    for (TriangleRecord& rec : set.records)
-      for (std::uint32_t e = 0; e < 3; ++e)
-        if (rec.mergeable[e] && set.records[rec.neighbour[e] / 3].region != rec.region)
-          rec.mergeable[e] = false;
+    // edge then. (In exact mode mergeable neighbours are united.)
+    if (!options.exact())
+      for (TriangleRecord& rec : set.records)
+        for (std::uint32_t e = 0; e < 3; ++e)
+          if (rec.mergeable[e] && set.records[rec.neighbour[e] / 3].region != rec.region)
+            rec.mergeable[e] = false;
   };
   // Biggest submeshes first, taken by whichever thread is free: the result does not depend
   // on the schedule. Threads only where they pay for their start.

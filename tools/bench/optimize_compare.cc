@@ -4,8 +4,10 @@
 // from its input, measured the same way for both (meshpress diff's symmetric Hausdorff
 // distance, relative to the diagonal). Optionally writes each input as OBJ for Blender
 // (tools/bench/blender_dissolve.py). Markdown on stdout.
-//   optimize_compare [--obj DIR] [--runs N] MESH...   (in-process milliseconds: median of N
-//   runs, default 5, the tools alternating; meshpress with one thread per core and with one)
+//   optimize_compare [--obj DIR] [--runs N] [--ours-only] MESH...
+// In-process milliseconds: median of N runs, default 5, the tools alternating; meshpress with
+// one thread per core and with one. --ours-only: meshpress alone (one thread per core), for
+// profilers and counters.
 #include <meshoptimizer.h>
 
 #include <algorithm>
@@ -134,10 +136,13 @@ int main(int argc, char** argv) {
   }
   std::string obj_dir;
   int runs = 5;
+  bool ours_only = false;  // meshpress alone, one thread per core (for profilers and counters)
   std::vector<std::string> inputs;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--obj") == 0 && i + 1 < argc) {
       obj_dir = argv[++i];
+    } else if (std::strcmp(argv[i], "--ours-only") == 0) {
+      ours_only = true;
     } else if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
       runs = std::max(1, std::atoi(argv[++i]));
     } else {
@@ -174,12 +179,20 @@ int main(int argc, char** argv) {
       report = merge::Optimize(ours, {}, diag);
       ours_s.push_back(Seconds(t0));
       if (!report.ok()) return 3;
+      if (ours_only) continue;
       model::Asset one = *asset;
       t0 = Clock::now();
       if (!merge::Optimize(one, {.threads = 1}, diag).ok()) return 3;
       ours1_s.push_back(Seconds(t0));
       theirs = *asset;
       theirs_s.push_back(SimplifyAll(theirs, theirs_after));
+    }
+    if (ours_only) {
+      std::printf("| %s | %llu | %llu | %.3f | | | | | |\n",
+                  path.substr(path.find_last_of('/') + 1).c_str(),
+                  static_cast<unsigned long long>(report->triangles_before),
+                  static_cast<unsigned long long>(report->triangles_after), 1e3 * Median(ours_s));
+      continue;
     }
     diff::DiffOptions o;
     diff::DiffReport d_ours = diff::Diff(*asset, ours, o);
