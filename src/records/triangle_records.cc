@@ -124,11 +124,6 @@ struct UnionFind {
 
 }  // namespace
 
-Vec3 TriangleNormal(const Vec3& a, const Vec3& b, const Vec3& c) {
-  Vec3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  return {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-}
-
 std::vector<std::array<std::uint32_t, 3>> SubmeshTriangles(const model::SubMesh& sm,
                                                            const model::Asset& asset) {
   std::vector<std::array<std::uint32_t, 3>> out;
