@@ -72,11 +72,10 @@ model::Asset Build(const std::function<void(MeshBuilder&)>& f) {
   return a;
 }
 
-// The orientation predicates (a double-precision filter, then for Orient3D an evaluation
-// checked exact, in front of CGAL's exact ones) against exact integer determinants: random
-// points, many of them exactly or nearly collinear/coplanar, with coordinates up to 2^29
-// (the products overflow double's mantissa: CGAL decides) and up to 2^12 scaled by 2^-10
-// (small, like float coordinates: the checked evaluation decides).
+// The orientation predicates (a double-precision filter in front of CGAL's exact ones)
+// against exact integer determinants: random points, many of them exactly or nearly
+// collinear/coplanar, with coordinates up to 2^29 (the products overflow double's mantissa)
+// and up to 2^12 scaled by 2^-10 (small, like float coordinates: every operation exact).
 __extension__ typedef __int128 Int128;  // exact for these determinants
 
 int Sign(Int128 v) { return v > 0 ? 1 : (v < 0 ? -1 : 0); }

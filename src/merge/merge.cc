@@ -568,6 +568,7 @@ void Optimizer::Apply() {
     std::vector<std::uint32_t> out;
     std::vector<std::uint8_t> emitted(merged.size(), 0);
     const std::vector<std::uint32_t>& idx = sm.index.indices;
+    out.reserve(idx.size());  // the merge never adds triangles
     // Per-face data of .3ds sources follow their triangles: a new triangle takes its
     // region's smoothing mask (one per region, see records) and shows only the edges on the
     // region's boundary, as 3ds Max does for a polygon (face flags bits 0-2: C-A, B-C, A-B).
@@ -602,8 +603,9 @@ void Optimizer::Apply() {
         }
         continue;
       }
-      out.insert(out.end(), idx.begin() + static_cast<std::ptrdiff_t>(3 * r),
-                 idx.begin() + static_cast<std::ptrdiff_t>(3 * r + 3));
+      out.push_back(idx[3 * r]);
+      out.push_back(idx[3 * r + 1]);
+      out.push_back(idx[3 * r + 2]);
       if (groups) out_groups.push_back(sm.smoothing_groups[r]);
       if (flags) out_flags.push_back(sm.face_flags[r]);
     }
@@ -686,9 +688,18 @@ void Optimizer::Compact() {
     for (model::VertexBuffer& b : vd->buffers) {
       std::uint8_t* data = b.data.data();
       const std::size_t size = b.vertex_size;
-      for (std::uint32_t v = 0; v < vd->vertex_count; ++v)
-        if (remap[v] != 0xFFFFFFFFu && remap[v] != v)
-          std::memmove(data + std::size_t{remap[v]} * size, data + std::size_t{v} * size, size);
+      // Runs of kept vertices move together.
+      for (std::uint32_t v = 0; v < vd->vertex_count;) {
+        if (remap[v] == 0xFFFFFFFFu || remap[v] == v) {
+          ++v;
+          continue;
+        }
+        std::uint32_t end = v + 1;
+        while (end < vd->vertex_count && remap[end] == remap[end - 1] + 1) ++end;
+        std::memmove(data + std::size_t{remap[v]} * size, data + std::size_t{v} * size,
+                     std::size_t{end - v} * size);
+        v = end;
+      }
       const std::size_t tail = b.data.size() - std::size_t{vd->vertex_count} * size;
       std::memmove(data + std::size_t{kept} * size, data + std::size_t{vd->vertex_count} * size,
                    tail);

@@ -64,63 +64,8 @@ int Orient2DExact(const Point2& a, const Point2& b, const Point2& c) {
       CGAL::orientation(K::Point_2(a.x, a.y), K::Point_2(b.x, b.y), K::Point_2(c.x, c.y)));
 }
 
-namespace {
-
-// a - b into s, and whether that was exact: Shewchuk's Two_Diff tail is zero.
-bool DiffExact(double a, double b, double& s) {
-  s = a - b;
-  const double bv = a - s, av = s + bv;
-  return (a - av) + (bv - b) == 0;
-}
-bool SumExact(double a, double b, double& s) {
-  s = a + b;
-  const double bv = s - a, av = s - bv;
-  return (a - av) + (b - bv) == 0;
-}
-bool ProductExact(double a, double b, double& p) {
-  p = a * b;
-  return std::fma(a, b, -p) == 0;
-}
-// Magnitudes for which no intermediate of the determinant below underflows or overflows, so
-// that a zero tail proves an operation exact.
-bool Moderate(const std::array<double, 3>& p) {
-  for (double x : p)
-    if (!(x == 0 || (std::fabs(x) > 1e-60 && std::fabs(x) < 1e60))) return false;
-  return true;
-}
-
-// The determinant of Orient3D evaluated in doubles with every operation checked exact; the
-// sign when all were (coordinates read from floats mostly are, in particular on exactly
-// coplanar points, where every filter fails), 2 otherwise.
-int Orient3DIfExact(const std::array<double, 3>& a, const std::array<double, 3>& b,
-                    const std::array<double, 3>& c, const std::array<double, 3>& d) {
-  if (!Moderate(a) || !Moderate(b) || !Moderate(c) || !Moderate(d)) return 2;
-  double u[3], v[3], w[3];
-  for (int k = 0; k < 3; ++k)
-    if (!DiffExact(b[k], a[k], u[k]) || !DiffExact(c[k], a[k], v[k]) ||
-        !DiffExact(d[k], a[k], w[k]))
-      return 2;
-  // u . (v x w), as the filter in the header groups it.
-  double p[6], m[3], t[3];
-  if (!ProductExact(v[0], w[1], p[0]) || !ProductExact(w[0], v[1], p[1]) ||
-      !ProductExact(w[0], u[1], p[2]) || !ProductExact(u[0], w[1], p[3]) ||
-      !ProductExact(u[0], v[1], p[4]) || !ProductExact(v[0], u[1], p[5]))
-    return 2;
-  for (int k = 0; k < 3; ++k)
-    if (!DiffExact(p[2 * k], p[2 * k + 1], m[k])) return 2;
-  if (!ProductExact(u[2], m[0], t[0]) || !ProductExact(v[2], m[1], t[1]) ||
-      !ProductExact(w[2], m[2], t[2]))
-    return 2;
-  double s, det;
-  if (!SumExact(t[0], t[1], s) || !SumExact(s, t[2], det)) return 2;
-  return det > 0 ? 1 : det < 0 ? -1 : 0;
-}
-
-}  // namespace
-
 int Orient3DExact(const std::array<double, 3>& a, const std::array<double, 3>& b,
                   const std::array<double, 3>& c, const std::array<double, 3>& d) {
-  if (const int sign = Orient3DIfExact(a, b, c, d); sign != 2) return sign;
   return static_cast<int>(
       CGAL::orientation(K::Point_3(a[0], a[1], a[2]), K::Point_3(b[0], b[1], b[2]),
                         K::Point_3(c[0], c[1], c[2]), K::Point_3(d[0], d[1], d[2])));

@@ -216,8 +216,8 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       }
       const std::uint64_t bx = Bits(p[0]), by = Bits(p[1]), bz = Bits(p[2]);
       const std::uint32_t id = welded.FindOrInsert(
-          bx ^ Mix(by ^ Mix(bz)), static_cast<std::uint32_t>(out.positions.size()),
-          [&](std::uint32_t other) {
+          bx ^ std::rotl(by, 21) ^ std::rotl(bz, 42),  // the table mixes it
+          static_cast<std::uint32_t>(out.positions.size()), [&](std::uint32_t other) {
             const Vec3& q = out.positions[other];
             return Bits(q[0]) == bx && Bits(q[1]) == by && Bits(q[2]) == bz;
           });

@@ -51,8 +51,23 @@ struct GeometryRecords {
     if (v == w) return true;
     if (SkinOf(v) != SkinOf(w)) return false;
     for (const Column& c : others)
-      if (std::memcmp(c.at(v), c.at(w), c.size) != 0) return false;
+      if (!SameBytes(c.at(v), c.at(w), c.size)) return false;
     return true;
+  }
+  // Fixed sizes compile to a few loads (vertex elements are 4 to 16 bytes, mostly).
+  static bool SameBytes(const std::uint8_t* a, const std::uint8_t* b, std::size_t n) {
+    switch (n) {
+      case 4:
+        return std::memcmp(a, b, 4) == 0;
+      case 8:
+        return std::memcmp(a, b, 8) == 0;
+      case 12:
+        return std::memcmp(a, b, 12) == 0;
+      case 16:
+        return std::memcmp(a, b, 16) == 0;
+      default:
+        return std::memcmp(a, b, n) == 0;
+    }
   }
 };
 
