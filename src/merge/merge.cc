@@ -404,7 +404,7 @@ void Optimizer::Triangulate(RegionWork& w) {
       o != 0) {
     tri.ok = true;
     tri.triangles.push_back(o > 0 ? std::array<std::uint32_t, 3>{0, 1, 2}
-                                  : std::array<std::uint32_t, 3>{2, 1, 0});
+                                  : std::array<std::uint32_t, 3>{1, 0, 2});
   } else {
     tri = TriangulatePolygon(points, segments);
   }
