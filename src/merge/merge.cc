@@ -124,6 +124,7 @@ class Optimizer {
   std::vector<std::uint32_t> stamp_of_, slot_of_;
   std::uint32_t stamp_ = 0;
   std::vector<std::array<double, 4>> values_;
+  std::vector<std::array<double, 3>> barycentric_;
   MergeReport report_;
 };
 
@@ -265,6 +266,12 @@ std::string Optimizer::CheckAffine(RegionWork& w) {
   Point2 A = Project(P[a], w.axis), B = Project(P[b], w.axis), C = Project(P[c], w.axis);
   double det = Area2(A, B, C);
   std::uint32_t va = vertices_[At(w, a)], vb = vertices_[At(w, b)], vc = vertices_[At(w, c)];
+  // Each position's barycentric coordinates in A, B, C (the same for every element).
+  barycentric_.clear();
+  for (std::size_t i = 0; i < w.count; ++i) {
+    Point2 q = Project(P[positions[i]], w.axis);
+    barycentric_.push_back({Area2(q, B, C) / det, Area2(A, q, C) / det, Area2(A, B, q) / det});
+  }
   for (const model::VertexElement& e : vd->elements) {
     if (&e == pos) continue;
     int comps = model::TypeInfo(e.type).components;
@@ -281,8 +288,7 @@ std::string Optimizer::CheckAffine(RegionWork& w) {
     }
     const double tol = 4.0 * std::numeric_limits<float>::epsilon() * maxabs;
     for (std::size_t i = 0; i < w.count; ++i) {
-      Point2 q = Project(P[positions[i]], w.axis);
-      double la = Area2(q, B, C) / det, lb = Area2(A, q, C) / det, lc = Area2(A, B, q) / det;
+      const auto [la, lb, lc] = barycentric_[i];
       for (int k = 0; k < comps; ++k) {
         double f = values[i][k];
         if (constant) {

@@ -18,7 +18,7 @@
 
 #include <cmath>
 #include <exception>
-#include <list>
+#include <vector>
 
 namespace meshpress::merge {
 namespace {
@@ -35,14 +35,15 @@ using Itag = CGAL::No_constraint_intersection_tag;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, Itag>;
 
 // Flood fill from `start` over non-constrained edges, giving `level`; constrained edges lead
-// to the next level (CGAL's polygon_triangulation example).
-void MarkDomains(Cdt& cdt, Cdt::Face_handle start, int level, std::list<Cdt::Edge>& border) {
+// to the next level (CGAL's polygon_triangulation example, with vectors for its lists: the
+// border is still taken first in, first out, so levels grow outward).
+void MarkDomains(Cdt::Face_handle start, int level, std::vector<Cdt::Edge>& border,
+                 std::vector<Cdt::Face_handle>& stack, const Cdt& cdt) {
   if (start->info().nesting != -1) return;
-  std::list<Cdt::Face_handle> queue;
-  queue.push_back(start);
-  while (!queue.empty()) {
-    Cdt::Face_handle fh = queue.front();
-    queue.pop_front();
+  stack.assign(1, start);
+  while (!stack.empty()) {
+    Cdt::Face_handle fh = stack.back();
+    stack.pop_back();
     if (fh->info().nesting != -1) continue;
     fh->info().nesting = level;
     for (int i = 0; i < 3; ++i) {
@@ -52,7 +53,7 @@ void MarkDomains(Cdt& cdt, Cdt::Face_handle start, int level, std::list<Cdt::Edg
       if (cdt.is_constrained(e))
         border.push_back(e);
       else
-        queue.push_back(n);
+        stack.push_back(n);
     }
   }
 }
@@ -102,13 +103,13 @@ TriangulationResult TriangulatePolygon(
       return result;
     }
     for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
-    std::list<Cdt::Edge> border;
-    MarkDomains(cdt, cdt.infinite_face(), 0, border);
-    while (!border.empty()) {
-      Cdt::Edge e = border.front();
-      border.pop_front();
+    std::vector<Cdt::Edge> border;
+    std::vector<Cdt::Face_handle> stack;
+    MarkDomains(cdt.infinite_face(), 0, border, stack, cdt);
+    for (std::size_t next = 0; next < border.size(); ++next) {
+      const Cdt::Edge e = border[next];
       Cdt::Face_handle n = e.first->neighbor(e.second);
-      if (n->info().nesting == -1) MarkDomains(cdt, n, e.first->info().nesting + 1, border);
+      if (n->info().nesting == -1) MarkDomains(n, e.first->info().nesting + 1, border, stack, cdt);
     }
     for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
       if (f->info().nesting % 2 != 1) continue;
