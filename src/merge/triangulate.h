@@ -18,7 +18,7 @@ struct Point2 {
 
 // The axis of the largest component of a normal (ties: the first), and a point's other two
 // coordinates in cyclic order: the projection along that axis keeps a triangle's winding as
-// seen from the positive axis, and is never degenerate for a non-degenerate triangle.
+// seen from the positive axis, and the triangle's projected area is the largest of the three.
 // Branch-free: on mixed planes the branches of a comparison chain are unpredictable.
 inline int DominantAxis(const std::array<double, 3>& n) {
   const double ax = std::fabs(n[0]), ay = std::fabs(n[1]), az = std::fabs(n[2]);
