@@ -12,10 +12,17 @@ target_compile_definitions(meshpress_test_util PRIVATE
 target_link_libraries(meshpress_test_util PUBLIC meshpress::core meshpress::formats
   GTest::gtest PRIVATE meshpress_warnings)
 
+# meshpress_test(name [COST n] sources...): COST orders a clean tree's first `ctest -j` run
+# (higher first; later runs use the measured times), so that the long tests of the slow
+# binaries do not start last and leave a core idle at the end.
 function(meshpress_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(ARG "" "COST" "" ${ARGN})
+  if(NOT ARG_COST)
+    set(ARG_COST 0)
+  endif()
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE meshpress_test_util meshpress_warnings GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900 COST ${ARG_COST})
 endfunction()
 
 meshpress_test(unit_tests vertex_format_test.cc)
@@ -29,7 +36,7 @@ meshpress_test(ogre_xml_tests ogre_xml_test.cc)
 add_dependencies(ogre_xml_tests meshpress)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-meshpress_test(diff_tests diff_test.cc)
+meshpress_test(diff_tests COST 20 diff_test.cc)
 target_link_libraries(diff_tests PRIVATE meshpress_samples PkgConfig::STB)
 add_dependencies(diff_tests meshpress)
 
@@ -50,7 +57,7 @@ else()
   message(WARNING "lib3ds not found (tools/install-deps.sh installs lib3ds-dev): the lib3ds "
                   "comparisons of max3ds_tests will fail")
 endif()
-meshpress_test(max3ds_tests max3ds_testing.cc max3ds_corpus_test.cc max3ds_roundtrip_test.cc
+meshpress_test(max3ds_tests COST 10 max3ds_testing.cc max3ds_corpus_test.cc max3ds_roundtrip_test.cc
   max3ds_smoothing_test.cc max3ds_robustness_test.cc max3ds_cli_test.cc max3ds_optimize_test.cc)
 target_compile_definitions(max3ds_tests PRIVATE MESHPRESS_LIB3DS_ORACLE="${MESHPRESS_LIB3DS_ORACLE}")
 add_dependencies(max3ds_tests meshpress)
@@ -58,10 +65,10 @@ target_link_libraries(max3ds_tests PRIVATE meshpress_samples)
 if(TARGET lib3ds_oracle)
   add_dependencies(max3ds_tests lib3ds_oracle)
 endif()
-meshpress_test(optimizer_tests optimizer_test.cc optimizer_corpus_test.cc)
+meshpress_test(optimizer_tests COST 30 optimizer_test.cc optimizer_corpus_test.cc)
 target_link_libraries(optimizer_tests PRIVATE meshpress_samples)
 # Web delivery: .drc/.glb, publish; draco_decoder, assimp and draco_transcoder as clients.
-meshpress_test(web_tests web_test.cc)
+meshpress_test(web_tests COST 50 web_test.cc)
 target_link_libraries(web_tests PRIVATE meshpress_samples)
 add_dependencies(web_tests meshpress)
 

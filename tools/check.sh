@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The whole test suite, as CI runs it (.ci/run calls this): installs the dependencies, builds
 # with -Werror, runs the tests, runs them again under ASan+UBSan, runs every libFuzzer target
-# for 60 s, and checks the formatting.
+# for 60 s (two at a time), and checks the formatting.
 #   tools/check.sh            everything
 #   tools/check.sh --quick    dependencies, plain build and tests only
 set -euo pipefail
@@ -59,9 +59,14 @@ run_fuzzer() {  # name seed-folder
   grep -E "^(Done|stat::number_of_executed_units)" "$work/log" | sed "s/^/$1: /"
   rm -rf "$work"
 }
-run_fuzzer fuzz_ogre_binary ../shared/corpus/ogre
-run_fuzzer fuzz_ogre_xml tools/fuzz/seeds/ogre_xml
-run_fuzzer fuzz_max3ds ../shared/corpus/3ds
+# Two at a time, one per core (each fuzzer is one process on one core).
+failed=0
+run_fuzzer fuzz_ogre_binary ../shared/corpus/ogre & first=$!
+run_fuzzer fuzz_ogre_xml tools/fuzz/seeds/ogre_xml & second=$!
+wait "$first" || failed=1
+wait "$second" || failed=1
+run_fuzzer fuzz_max3ds ../shared/corpus/3ds || failed=1
+((failed == 0)) || { echo "a fuzzer failed (see above)"; exit 1; }
 # fuzz_web (.glb/.drc through Draco's decoders) is built but not run here: within minutes it
 # finds inputs on which libdraco 1.5.5's bitstream decoder spends seconds and hundreds of MB
 # (a 4.8 KB .drc: 6 s, 240 MB), which no check of ours bounds yet; see the issue notes.

@@ -23,7 +23,7 @@ struct Point2 {
 inline int DominantAxis(const std::array<double, 3>& n) {
   const double ax = std::fabs(n[0]), ay = std::fabs(n[1]), az = std::fabs(n[2]);
   const int yz = ay >= az ? 1 : 2;
-  return (ax >= ay) & (ax >= az) ? 0 : yz;
+  return ((ax >= ay) & (ax >= az)) ? 0 : yz;
 }
 inline Point2 Project(const std::array<double, 3>& p, int axis) {
   static constexpr int kOthers[3][2] = {{1, 2}, {2, 0}, {0, 1}};

@@ -45,4 +45,4 @@ add_test(NAME browser_gltf_validator
     --meshpress $<TARGET_FILE:meshpress> --corpus ${corpus}
     --out ${CMAKE_CURRENT_BINARY_DIR}/validator)
 set_tests_properties(browser_viewer browser_gltf_validator PROPERTIES
-  LABELS browser TIMEOUT 1800)
+  LABELS browser TIMEOUT 1800 COST 100)
