@@ -401,19 +401,7 @@ void Optimizer::Triangulate(RegionWork& w) {
     segments.push_back({local[At(w, a) - w.first], local[At(w, b) - w.first]});
   }
   w.has_result = false;
-  // One triangle left (no hole): the only triangulation, without building one (counter-
-  // clockwise from the same corner as CGAL's for three points, so outputs do not change).
-  TriangulationResult tri;
-  if (const int o = points.size() == 3 && segments.size() == 3
-                        ? Orient2D(points[0], points[1], points[2])
-                        : 0;
-      o != 0) {
-    tri.ok = true;
-    tri.triangles.push_back(o > 0 ? std::array<std::uint32_t, 3>{0, 1, 2}
-                                  : std::array<std::uint32_t, 3>{1, 0, 2});
-  } else {
-    tri = TriangulatePolygon(points, segments);
-  }
+  TriangulationResult tri = TriangulatePolygon(points, segments);
   if (!tri.ok) return Fail(w, tri.error);
   if (tri.triangles.size() != w.lower_bound)
     return Fail(w, "triangulation has " + std::to_string(tri.triangles.size()) +

@@ -76,6 +76,20 @@ TriangulationResult TriangulatePolygon(
     const std::vector<Point2>& points,
     const std::vector<std::pair<std::uint32_t, std::uint32_t>>& segments) {
   TriangulationResult result;
+  // A triangle (three points, one segment between each pair): the only triangulation, without
+  // building one; counter-clockwise from the corner CGAL's triangle starts at, so the result
+  // is CGAL's.
+  if (points.size() == 3 && segments.size() == 3) {
+    unsigned pairs = 0;  // bit a + b - 1 for the pair {a, b}
+    for (const auto& [a, b] : segments)
+      if (a < 3 && b < 3 && a != b) pairs |= 1u << (a + b - 1);
+    if (const int o = Orient2D(points[0], points[1], points[2]); pairs == 7 && o != 0) {
+      result.ok = true;
+      result.triangles.push_back(o > 0 ? std::array<std::uint32_t, 3>{0, 1, 2}
+                                       : std::array<std::uint32_t, 3>{1, 0, 2});
+      return result;
+    }
+  }
   try {
     Cdt cdt;
     std::vector<Cdt::Vertex_handle> handles;
