@@ -326,6 +326,11 @@ TEST(XmlErrors, WrongInputGivesTheLine) {
        Replace(good, "</faces>\n      <geometry",
                "</faces>\n<faces><face v1=\"0\" v1=\"1\"/></faces>\n      <geometry"),
        LineOf(good, "</faces>\n      <geometry") + 1},
+      // Content that closes its container early: tinyxml2 reads "< /faces>" as an end tag,
+      // and a batch then stopped silently at the container's own end tag (fuzz_ogre_xml).
+      {"a container closed early by \"< /faces>\"",
+       Replace(good, "</faces>\n      <geometry", "< /faces>\n</faces>\n      <geometry"),
+       LineOf(good, "<submesh ")},  // tinyxml2 names the element the stray end tag meets
       {"empty document", "", 0},
   };
   // Whole-document parsing, and the batched parsing of big documents forced onto this small

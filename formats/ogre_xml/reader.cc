@@ -298,9 +298,20 @@ Status XmlReader::ParseBatch(const BulkChunk& c, const BulkBatch& b) {
   // The container's tags add no newline, so line numbers stay right.
   batch_text_.assign("<").append(c.container).append(">");
   batch_text_.append(reinterpret_cast<const char*>(bytes_.data()) + b.begin, b.end - b.begin);
-  batch_text_.append("</").append(c.container).append(">");
-  if (batch_doc_.Parse(batch_text_.data(), batch_text_.size()) == tinyxml2::XML_SUCCESS)
-    return Status::Ok();
+  // A sentinel after the container: content that closes the container early (tinyxml2
+  // reads "< /faces>" as an end tag) leaves nodes between the two, and a stray end tag after
+  // that, where tinyxml2 stops silently, leaves the sentinel unread.
+  batch_text_.append("</").append(c.container).append("><meshpress-batch-end/>");
+  if (batch_doc_.Parse(batch_text_.data(), batch_text_.size()) == tinyxml2::XML_SUCCESS) {
+    const tinyxml2::XMLNode* next =
+        batch_doc_.RootElement() ? batch_doc_.RootElement()->NextSibling() : nullptr;
+    if (batch_doc_.RootElement() == batch_doc_.FirstChild() && next != nullptr &&
+        next->ToElement() != nullptr && std::strcmp(next->Value(), "meshpress-batch-end") == 0 &&
+        next->NextSibling() == nullptr)
+      return Status::Ok();
+    return InvalidInput("a batch's content leaves its <" + c.container + ">",
+                        "line " + std::to_string(b.line));
+  }
   std::string what = batch_doc_.ErrorStr() ? batch_doc_.ErrorStr() : "malformed XML";
   // tinyxml2 names its own (batch) line in the text; the location is the document's.
   return InvalidInput("malformed XML in a batch: " + what,
