@@ -75,7 +75,8 @@ model::Asset Build(const std::function<void(MeshBuilder&)>& f) {
 // The orientation predicates (a double-precision filter in front of CGAL's exact ones)
 // against exact integer determinants: random points, many of them exactly or nearly
 // collinear/coplanar, with coordinates up to 2^29 (the products overflow double's mantissa)
-// and up to 2^12 scaled by 2^-10 (small, like float coordinates: every operation exact).
+// and up to 2^12 scaled by 2^-10 (small, like float coordinates: every operation exact),
+// some on axis-aligned lines and planes.
 __extension__ typedef __int128 Int128;  // exact for these determinants
 
 int Sign(Int128 v) { return v > 0 ? 1 : (v < 0 ? -1 : 0); }
@@ -100,6 +101,13 @@ void ExpectExactSigns(int bits, double scale) {
       for (int k = 0; k < 2; ++k) c[k] = a[k] + s * (b[k] - a[k]) + (k == 0 ? e : 0);
     for (int k = 0; k < 3; ++k)
       d[k] = a[k] + s * (b[k] - a[k]) + t * (c[k] - a[k]) + (i % 3 == 0 && k == 2 ? e : 0);
+    // Some on a line or plane x, y or z = const (the shortcut for axis-aligned input), the
+    // fourth point sometimes one unit off it.
+    if (i % 5 == 1) {
+      const int k = (i / 5) % 3;
+      b[k] = c[k] = a[k];
+      d[k] = a[k] + (i % 2 == 0 ? e : 0);
+    }
     auto dbl = [&](std::int64_t v) { return static_cast<double>(v) * scale; };
     // 2D: (a - c) x (b - c).
     const Int128 det2 = static_cast<Int128>(a[0] - c[0]) * (b[1] - c[1]) -

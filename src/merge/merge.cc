@@ -82,7 +82,15 @@ class Optimizer {
   // Whether boundary position `i` (pool index) of `w` lies straight between its two
   // boundary neighbours.
   bool Through(const RegionWork& w, std::size_t i) const;
-  void Triangulate(RegionWork& w);
+  // Per thread, reused from region to region by Triangulate.
+  struct TriangulateScratch {
+    std::vector<std::uint32_t> local, global;
+    std::vector<Point2> points;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;
+    std::vector<std::uint64_t> want, got, directed;
+    TriangulationResult tri;
+  };
+  void Triangulate(RegionWork& w, TriangulateScratch& s);
   std::uint64_t LowerBound(const RegionWork& w, std::uint64_t* signature) const;
   void Apply();
   void Compact();
@@ -125,6 +133,7 @@ class Optimizer {
   std::uint32_t stamp_ = 0;
   std::vector<std::array<double, 4>> values_;
   std::vector<std::array<double, 3>> barycentric_;
+  std::vector<TriangulateScratch> scratch_;
   MergeReport report_;
 };
 
@@ -272,18 +281,32 @@ std::string Optimizer::CheckAffine(RegionWork& w) {
     Point2 q = Project(P[positions[i]], w.axis);
     barycentric_.push_back({Area2(q, B, C) / det, Area2(A, q, C) / det, Area2(A, B, q) / det});
   }
+  // The records' columns: every element but the position, in the order of vd->elements.
+  const std::vector<records::GeometryRecords::Column>& columns = rec_.geometries[set.target].others;
+  std::size_t column = 0;
   for (const model::VertexElement& e : vd->elements) {
     if (&e == pos) continue;
-    int comps = model::TypeInfo(e.type).components;
+    const records::GeometryRecords::Column& col = columns[column++];
+    const int comps = model::TypeInfo(e.type).components;
+    const bool f32 = e.type <= model::kFloat4;  // floats decoded here, the rest by the model
+    auto decode = [&](std::uint32_t v) {
+      const std::uint8_t* bytes = col.at(v);
+      if (!f32) return model::DecodeElement(e.type, bytes);
+      std::array<double, 4> out{};
+      for (int k = 0; k < comps; ++k) {
+        float f;
+        std::memcpy(&f, bytes + 4 * k, sizeof f);
+        out[k] = f;
+      }
+      return out;
+    };
     bool constant = e.semantic == model::kBlendIndices || e.semantic == model::kBlendWeights;
-    std::array<double, 4> fa = model::DecodeElement(e.type, vd->ElementBytes(e, va));
-    std::array<double, 4> fb = model::DecodeElement(e.type, vd->ElementBytes(e, vb));
-    std::array<double, 4> fc = model::DecodeElement(e.type, vd->ElementBytes(e, vc));
+    std::array<double, 4> fa = decode(va), fb = decode(vb), fc = decode(vc);
     std::vector<std::array<double, 4>>& values = values_;
     values.clear();
     double maxabs = 1;
     for (std::size_t i = 0; i < w.count; ++i) {
-      values.push_back(model::DecodeElement(e.type, vd->ElementBytes(e, vertices_[w.first + i])));
+      values.push_back(decode(vertices_[w.first + i]));
       for (int k = 0; k < comps; ++k) maxabs = std::max(maxabs, std::fabs(values.back()[k]));
     }
     const double tol = 4.0 * std::numeric_limits<float>::epsilon() * maxabs;
@@ -379,12 +402,15 @@ std::uint64_t Optimizer::LowerBound(const RegionWork& w, std::uint64_t* signatur
   return static_cast<std::uint64_t>(2 * v - b - 2 * w.chi);
 }
 
-void Optimizer::Triangulate(RegionWork& w) {
+void Optimizer::Triangulate(RegionWork& w, TriangulateScratch& s) {
   const TriangleRecordSet& set = rec_.submeshes[w.submesh];
   const auto& P = rec_.positions;
-  std::vector<std::uint32_t> local(w.count, 0xFFFFFFFFu);  // by index in the region
-  std::vector<Point2> points;
-  std::vector<std::uint32_t> global;  // pool index of each point
+  std::vector<std::uint32_t>& local = s.local;  // by index in the region
+  local.assign(w.count, 0xFFFFFFFFu);
+  std::vector<Point2>& points = s.points;
+  std::vector<std::uint32_t>& global = s.global;  // pool index of each point
+  points.clear();
+  global.clear();
   for (std::size_t i = 0; i < w.count; ++i) {
     const std::uint32_t p = positions_[w.first + i];
     if (removable_[p]) continue;
@@ -392,7 +418,8 @@ void Optimizer::Triangulate(RegionWork& w) {
     points.push_back(Project(P[p], w.axis));
     global.push_back(static_cast<std::uint32_t>(w.first + i));
   }
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>>& segments = s.segments;
+  segments.clear();
   for (auto [a, b] : Boundary(w)) {
     if (removable_[a]) continue;
     std::size_t guard = 0;
@@ -401,16 +428,19 @@ void Optimizer::Triangulate(RegionWork& w) {
     segments.push_back({local[At(w, a) - w.first], local[At(w, b) - w.first]});
   }
   w.has_result = false;
-  TriangulationResult tri = TriangulatePolygon(points, segments);
+  TriangulationResult& tri = s.tri;
+  TriangulatePolygon(points, segments, tri);
   if (!tri.ok) return Fail(w, tri.error);
   if (tri.triangles.size() != w.lower_bound)
     return Fail(w, "triangulation has " + std::to_string(tri.triangles.size()) +
                        " triangles, expected n + 2h - 2 = " + std::to_string(w.lower_bound));
   if (tri.triangles.size() >= w.records.size()) return Fail(w, "no fewer triangles than the input");
   // Orientation, degeneracy, directed boundary and area.
-  std::vector<std::uint64_t> want, got;
+  std::vector<std::uint64_t>&want = s.want, &got = s.got, &directed = s.directed;
+  want.clear();
+  got.clear();
+  directed.clear();
   for (auto [a, b] : segments) want.push_back(std::uint64_t{a} << 32 | b);
-  std::vector<std::uint64_t> directed;
   double area_new = 0, area_old = 0;
   for (auto& t : tri.triangles) {
     if (w.sign < 0) std::swap(t[1], t[2]);
@@ -523,7 +553,9 @@ Result<MergeReport> Optimizer::Run() {
     const unsigned threads = todo_records < kParallelRecords || todo.size() < kParallelRegions
                                  ? 1
                                  : ThreadCount(options_.threads, todo.size());
-    ParallelFor(todo.size(), threads, [&](std::size_t i, unsigned) { Triangulate(*todo[i]); });
+    if (scratch_.size() < threads) scratch_.resize(threads);
+    ParallelFor(todo.size(), threads,
+                [&](std::size_t i, unsigned worker) { Triangulate(*todo[i], scratch_[worker]); });
     for (const RegionWork* w : todo) new_failure = new_failure || w->failed;
     if (!new_failure) break;
   }

@@ -72,10 +72,12 @@ int Orient3DExact(const std::array<double, 3>& a, const std::array<double, 3>& b
                         K::Point_3(c[0], c[1], c[2]), K::Point_3(d[0], d[1], d[2])));
 }
 
-TriangulationResult TriangulatePolygon(
-    const std::vector<Point2>& points,
-    const std::vector<std::pair<std::uint32_t, std::uint32_t>>& segments) {
-  TriangulationResult result;
+void TriangulatePolygon(const std::vector<Point2>& points,
+                        const std::vector<std::pair<std::uint32_t, std::uint32_t>>& segments,
+                        TriangulationResult& result) {
+  result.ok = false;
+  result.error.clear();
+  result.triangles.clear();
   // A triangle (three points, one segment between each pair): the only triangulation, without
   // building one; counter-clockwise from the corner CGAL's triangle starts at, so the result
   // is CGAL's.
@@ -87,7 +89,7 @@ TriangulationResult TriangulatePolygon(
       result.ok = true;
       result.triangles.push_back(o > 0 ? std::array<std::uint32_t, 3>{0, 1, 2}
                                        : std::array<std::uint32_t, 3>{1, 0, 2});
-      return result;
+      return;
     }
   }
   try {
@@ -101,12 +103,12 @@ TriangulationResult TriangulatePolygon(
     }
     if (cdt.number_of_vertices() != points.size()) {
       result.error = "two boundary vertices project to the same point";
-      return result;
+      return;
     }
     for (const auto& [a, b] : segments) cdt.insert_constraint(handles[a], handles[b]);
     if (cdt.number_of_vertices() != points.size()) {
       result.error = "boundary edges cross";
-      return result;
+      return;
     }
     // A constraint through another vertex is split there: then the boundary is not simple.
     std::size_t constrained = 0;
@@ -114,7 +116,7 @@ TriangulationResult TriangulatePolygon(
       if (cdt.is_constrained(*e)) ++constrained;
     if (constrained != segments.size()) {
       result.error = "a boundary edge passes through another boundary vertex";
-      return result;
+      return;
     }
     for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
     std::vector<Cdt::Edge> border;
@@ -138,7 +140,6 @@ TriangulationResult TriangulatePolygon(
     result.triangles.clear();
     result.error = "triangulation failed";
   }
-  return result;
 }
 
 }  // namespace meshpress::merge

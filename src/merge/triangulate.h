@@ -39,7 +39,8 @@ int Orient3DExact(const std::array<double, 3>& a, const std::array<double, 3>& b
 // Both predicates first evaluate the determinant in doubles and trust its sign when it
 // exceeds Shewchuk's forward error bound for that evaluation (errboundA of "Adaptive
 // Precision Floating-Point Arithmetic and Fast Robust Geometric Predicates", 1997, which
-// covers the rounding of the differences too); otherwise, and for anything tiny enough to
+// covers the rounding of the differences too); otherwise points on one axis-aligned line or
+// plane are exactly collinear or coplanar, and for the rest, and for anything tiny enough to
 // underflow, CGAL's exact predicate decides. Inline: the records and the merge call them for
 // every triangle and every shared edge.
 inline constexpr double kOrientEpsilon = 0x1p-53;
@@ -54,6 +55,8 @@ inline int Orient2D(const Point2& a, const Point2& b, const Point2& c) {
   const double det = left - right;
   const double bound = kOrient2DBound * (std::fabs(left) + std::fabs(right));
   if (std::fabs(det) > bound && std::fabs(det) > kOrientTiny) return det > 0 ? 1 : -1;
+  // On a line x = const or y = const (boundaries along the axes): exactly collinear.
+  if ((a.x == c.x && b.x == c.x) || (a.y == c.y && b.y == c.y)) return 0;
   return Orient2DExact(a, b, c);
 }
 
@@ -73,6 +76,11 @@ inline int Orient3D(const std::array<double, 3>& a, const std::array<double, 3>&
                            (std::fabs(ab1) + std::fabs(ab2)) * std::fabs(cdz);
   if (std::fabs(det) > kOrient3DBound * permanent && std::fabs(det) > kOrientTiny)
     return det > 0 ? 1 : -1;
+  // In a plane x, y or z = const (walls, floors, CAD faces; most coplanar neighbours): a
+  // column of exact zeros (x - y is 0 only for x == y), so exactly coplanar.
+  if ((adx == 0 && bdx == 0 && cdx == 0) || (ady == 0 && bdy == 0 && cdy == 0) ||
+      (adz == 0 && bdz == 0 && cdz == 0))
+    return 0;
   return Orient3DExact(a, b, c, d);
 }
 
@@ -86,8 +94,9 @@ struct TriangulationResult {
   std::string error;
   std::vector<std::array<std::uint32_t, 3>> triangles;
 };
-TriangulationResult TriangulatePolygon(
-    const std::vector<Point2>& points,
-    const std::vector<std::pair<std::uint32_t, std::uint32_t>>& segments);
+// `result` is overwritten (its vectors' storage is reused).
+void TriangulatePolygon(const std::vector<Point2>& points,
+                        const std::vector<std::pair<std::uint32_t, std::uint32_t>>& segments,
+                        TriangulationResult& result);
 
 }  // namespace meshpress::merge
