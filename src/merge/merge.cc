@@ -131,7 +131,7 @@ class Optimizer {
   // By welded position: the region (stamp_) that last saw it and its index in distinct_.
   std::vector<std::uint32_t> stamp_of_, slot_of_;
   std::uint32_t stamp_ = 0;
-  std::vector<std::array<double, 4>> values_;
+  std::vector<double> values_;
   std::vector<std::array<double, 3>> barycentric_;
   std::vector<TriangulateScratch> scratch_;
   MergeReport report_;
@@ -289,31 +289,35 @@ std::string Optimizer::CheckAffine(RegionWork& w) {
     const records::GeometryRecords::Column& col = columns[column++];
     const int comps = model::TypeInfo(e.type).components;
     const bool f32 = e.type <= model::kFloat4;  // floats decoded here, the rest by the model
-    auto decode = [&](std::uint32_t v) {
+    // Component k of vertex v into out[k] (written in place: no array copied per vertex).
+    auto decode = [&](std::uint32_t v, double* out) {
       const std::uint8_t* bytes = col.at(v);
-      if (!f32) return model::DecodeElement(e.type, bytes);
-      std::array<double, 4> out{};
-      for (int k = 0; k < comps; ++k) {
-        float f;
-        std::memcpy(&f, bytes + 4 * k, sizeof f);
-        out[k] = f;
+      if (f32) {
+        for (int k = 0; k < comps; ++k) {
+          float f;
+          std::memcpy(&f, bytes + 4 * k, sizeof f);
+          out[k] = f;
+        }
+      } else {
+        const std::array<double, 4> d = model::DecodeElement(e.type, bytes);
+        std::copy_n(d.begin(), comps, out);
       }
-      return out;
     };
     bool constant = e.semantic == model::kBlendIndices || e.semantic == model::kBlendWeights;
-    std::array<double, 4> fa = decode(va), fb = decode(vb), fc = decode(vc);
-    std::vector<std::array<double, 4>>& values = values_;
-    values.clear();
+    double fa[4], fb[4], fc[4];
+    decode(va, fa);
+    decode(vb, fb);
+    decode(vc, fc);
+    std::vector<double>& values = values_;  // comps per position
+    values.resize(w.count * static_cast<std::size_t>(comps));
+    for (std::size_t i = 0; i < w.count; ++i) decode(vertices_[w.first + i], &values[i * comps]);
     double maxabs = 1;
-    for (std::size_t i = 0; i < w.count; ++i) {
-      values.push_back(decode(vertices_[w.first + i]));
-      for (int k = 0; k < comps; ++k) maxabs = std::max(maxabs, std::fabs(values.back()[k]));
-    }
+    for (double f : values) maxabs = std::max(maxabs, std::fabs(f));
     const double tol = 4.0 * std::numeric_limits<float>::epsilon() * maxabs;
     for (std::size_t i = 0; i < w.count; ++i) {
       const auto [la, lb, lc] = barycentric_[i];
       for (int k = 0; k < comps; ++k) {
-        double f = values[i][k];
+        double f = values[i * comps + k];
         if (constant) {
           if (std::memcmp(&f, &fa[k], sizeof f) != 0)
             return std::string(model::SemanticName(e.semantic));
