@@ -138,6 +138,42 @@ TEST(Predicates, SignsAreExactOnNearlyDegenerateInput) {
   ExpectExactSigns(12, 0x1p-10);
 }
 
+// At the edges of the 128-bit integer evaluation (coordinates spanning about 40 bits in 3D,
+// 60 in 2D: inside, it decides; outside, CGAL does), against CGAL's exact predicates alone.
+TEST(Predicates, IntegerEvaluationAgreesWithCgalAtItsLimits) {
+  std::uint64_t state = 99;
+  auto next = [&](int bits) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(static_cast<std::int64_t>(state >> (63 - bits)) -
+                               (std::int64_t{1} << bits));
+  };
+  int zero3 = 0, zero2 = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const int bits = 37 + i % 5;  // |coordinate| below 2^37 .. 2^41
+    std::array<double, 3> a, b, c, d;
+    for (int k = 0; k < 3; ++k) {
+      a[k] = next(bits);
+      b[k] = next(bits);
+      c[k] = next(bits);
+    }
+    const double s = static_cast<double>(i % 4), t = static_cast<double>((i / 4) % 3);
+    for (int k = 0; k < 3; ++k)  // exact: below 2^45
+      d[k] = a[k] + s * (b[k] - a[k]) + t * (c[k] - a[k]) + (i % 7 == 0 && k == 1 ? 1 : 0);
+    const int o3 = merge::Orient3D(a, b, c, d);
+    ASSERT_EQ(o3, merge::Orient3DExact(a, b, c, d)) << "case " << i;
+    zero3 += o3 == 0;
+    // 2D: 53-bit integers scaled so that a triple spans 58 to 62 bits.
+    const double scale = std::ldexp(1.0, 5 + i % 5);
+    const merge::Point2 p{next(52) * scale, next(52)}, q{next(52) * scale, next(52)};
+    const merge::Point2 r{p.x + s * (q.x - p.x), p.y + s * (q.y - p.y) + (i % 5 == 0 ? 1 : 0)};
+    const int o2 = merge::Orient2D(p, q, r);
+    ASSERT_EQ(o2, merge::Orient2DExact(p, q, r)) << "case " << i;
+    zero2 += o2 == 0;
+  }
+  EXPECT_GT(zero3, 10000);
+  EXPECT_GT(zero2, 10000);
+}
+
 TEST(Records, GroupsAndRegionsOfTheHorseshoe) {
   model::Asset a = samples::Horseshoe();
   Result<records::AssetRecords> r = records::BuildRecords(a);

@@ -16,7 +16,10 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #pragma GCC diagnostic pop
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 #include <vector>
 
@@ -58,7 +61,69 @@ void MarkDomains(Cdt::Face_handle start, int level, std::vector<Cdt::Edge>& bord
   }
 }
 
+__extension__ typedef __int128 Int128;
+
+// Integers out[i] = x[i] * 2^e for one e with |out[i]| < 2^limit (limit < 63), when there
+// are such (the significant bits of all of `x` fit in one window of `limit` bits); false
+// otherwise (or for inf / NaN). Meshes' coordinates are floats of similar magnitudes: a few
+// dozen bits in all.
+template <int n>
+bool CommonIntegers(const double (&x)[n], int limit, std::int64_t (&out)[n]) {
+  int top = 0;  // the largest biased exponent: every |x[i]| < 2^(top - 1022)
+#pragma GCC unroll 12
+  for (double v : x)
+    top = std::max(top, static_cast<int>(std::bit_cast<std::uint64_t>(v) >> 52 & 0x7FF));
+  if (top == 0x7FF) return false;
+  // 2^(limit - (top - 1022)) puts the largest below 2^limit; it must be a normal double.
+  const int e = limit - (top - 1022) + 1023;
+  if (e <= 0 || e >= 0x7FF) return false;
+  const double scale = std::bit_cast<double>(static_cast<std::uint64_t>(e) << 52);
+  double y[n];
+#pragma GCC unroll 12
+  for (int i = 0; i < n; ++i) {
+    y[i] = x[i] * scale;  // exact unless it underflows, and then it is not a nonzero integer
+    out[i] = static_cast<std::int64_t>(y[i]);
+  }
+  bool ok = true;  // without branches: they would be mispredicted
+#pragma GCC unroll 12
+  for (int i = 0; i < n; ++i)
+    ok &= (static_cast<double>(out[i]) == y[i]) & ((out[i] != 0) | (x[i] == 0));
+  return ok;
+}
+
+int Sign(Int128 v) { return (v > 0) - (v < 0); }
+
 }  // namespace
+
+int Orient2DUncertain(const Point2& a, const Point2& b, const Point2& c) {
+  // On a line x = const or y = const (boundaries along the axes): exactly collinear.
+  if ((a.x == c.x && b.x == c.x) || (a.y == c.y && b.y == c.y)) return 0;
+  // In integers (differences below 2^61, products below 2^122: exact in 128 bits).
+  const double x[6] = {a.x, a.y, b.x, b.y, c.x, c.y};
+  if (std::int64_t n[6]; CommonIntegers(x, 60, n))
+    return Sign(Int128{n[0] - n[4]} * (n[3] - n[5]) - Int128{n[1] - n[5]} * (n[2] - n[4]));
+  return Orient2DExact(a, b, c);
+}
+
+int Orient3DUncertain(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                      const std::array<double, 3>& c, const std::array<double, 3>& d) {
+  // In a plane x, y or z = const (walls, floors, CAD faces; most coplanar neighbours): exactly
+  // coplanar.
+  for (int k = 0; k < 3; ++k)
+    if (a[k] == b[k] && a[k] == c[k] && a[k] == d[k]) return 0;
+  // In integers: differences below 2^41, minors below 2^83, the determinant below 2^126.
+  const double x[12] = {a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2], d[0], d[1], d[2]};
+  if (std::int64_t n[12]; CommonIntegers(x, 40, n)) {
+    const std::int64_t u[3] = {n[3] - n[0], n[4] - n[1], n[5] - n[2]},
+                       v[3] = {n[6] - n[0], n[7] - n[1], n[8] - n[2]},
+                       w[3] = {n[9] - n[0], n[10] - n[1], n[11] - n[2]};
+    const Int128 m0 = Int128{v[1]} * w[2] - Int128{v[2]} * w[1],
+                 m1 = Int128{v[2]} * w[0] - Int128{v[0]} * w[2],
+                 m2 = Int128{v[0]} * w[1] - Int128{v[1]} * w[0];
+    return Sign(u[0] * m0 + u[1] * m1 + u[2] * m2);
+  }
+  return Orient3DExact(a, b, c, d);
+}
 
 int Orient2DExact(const Point2& a, const Point2& b, const Point2& c) {
   return static_cast<int>(

@@ -30,19 +30,24 @@ inline Point2 Project(const std::array<double, 3>& p, int axis) {
   return {p[kOthers[axis][0]], p[kOthers[axis][1]]};
 }
 
-// The exact predicates below decide in doubles when the sign is certain and call these (CGAL's
-// exact predicates, in triangulate.cc) otherwise.
+// CGAL's exact predicates (triangulate.cc).
 int Orient2DExact(const Point2& a, const Point2& b, const Point2& c);
 int Orient3DExact(const std::array<double, 3>& a, const std::array<double, 3>& b,
                   const std::array<double, 3>& c, const std::array<double, 3>& d);
+// The exact predicates below decide in doubles when the sign is certain and call these
+// otherwise (out of line: rare, and kept out of the callers' loops).
+int Orient2DUncertain(const Point2& a, const Point2& b, const Point2& c);
+int Orient3DUncertain(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                      const std::array<double, 3>& c, const std::array<double, 3>& d);
 
 // Both predicates first evaluate the determinant in doubles and trust its sign when it
 // exceeds Shewchuk's forward error bound for that evaluation (errboundA of "Adaptive
 // Precision Floating-Point Arithmetic and Fast Robust Geometric Predicates", 1997, which
-// covers the rounding of the differences too); otherwise points on one axis-aligned line or
-// plane are exactly collinear or coplanar, and for the rest, and for anything tiny enough to
-// underflow, CGAL's exact predicate decides. Inline: the records and the merge call them for
-// every triangle and every shared edge.
+// covers the rounding of the differences too). Otherwise: points on one axis-aligned line or
+// plane are exactly collinear or coplanar; coordinates whose significant bits fit in one
+// window of 40 bits (2D: 60) are evaluated exactly in 128-bit integers (float coordinates of
+// one mesh part, whatever their scale); for the rest CGAL's exact predicate decides. Inline: the
+// records and the merge call them for every triangle and every shared edge.
 inline constexpr double kOrientEpsilon = 0x1p-53;
 inline constexpr double kOrient2DBound = (3.0 + 16.0 * kOrientEpsilon) * kOrientEpsilon;
 inline constexpr double kOrient3DBound = (7.0 + 56.0 * kOrientEpsilon) * kOrientEpsilon;
@@ -55,9 +60,7 @@ inline int Orient2D(const Point2& a, const Point2& b, const Point2& c) {
   const double det = left - right;
   const double bound = kOrient2DBound * (std::fabs(left) + std::fabs(right));
   if (std::fabs(det) > bound && std::fabs(det) > kOrientTiny) return det > 0 ? 1 : -1;
-  // On a line x = const or y = const (boundaries along the axes): exactly collinear.
-  if ((a.x == c.x && b.x == c.x) || (a.y == c.y && b.y == c.y)) return 0;
-  return Orient2DExact(a, b, c);
+  return Orient2DUncertain(a, b, c);
 }
 
 // Sign of the orientation of d against the plane through a, b, c: CGAL::orientation's, the
@@ -76,12 +79,7 @@ inline int Orient3D(const std::array<double, 3>& a, const std::array<double, 3>&
                            (std::fabs(ab1) + std::fabs(ab2)) * std::fabs(cdz);
   if (std::fabs(det) > kOrient3DBound * permanent && std::fabs(det) > kOrientTiny)
     return det > 0 ? 1 : -1;
-  // In a plane x, y or z = const (walls, floors, CAD faces; most coplanar neighbours): a
-  // column of exact zeros (x - y is 0 only for x == y), so exactly coplanar.
-  if ((adx == 0 && bdx == 0 && cdx == 0) || (ady == 0 && bdy == 0 && cdy == 0) ||
-      (adz == 0 && bdz == 0 && cdz == 0))
-    return 0;
-  return Orient3DExact(a, b, c, d);
+  return Orient3DUncertain(a, b, c, d);
 }
 
 // Constrained Delaunay triangulation of the region bounded by `segments` (pairs of indices
