@@ -79,6 +79,11 @@ inline int Orient3D(const std::array<double, 3>& a, const std::array<double, 3>&
                            (std::fabs(ab1) + std::fabs(ab2)) * std::fabs(cdz);
   if (std::fabs(det) > kOrient3DBound * permanent && std::fabs(det) > kOrientTiny)
     return det > 0 ? 1 : -1;
+  // A plane x, y or z = const (most coplanar neighbours: walls, floors, CAD faces) here,
+  // without the call: a column of exact zeros (x - y == 0 only for x == y).
+  if (((adx == 0) & (bdx == 0) & (cdx == 0)) | ((ady == 0) & (bdy == 0) & (cdy == 0)) |
+      ((adz == 0) & (bdz == 0) & (cdz == 0)))
+    return 0;
   return Orient3DUncertain(a, b, c, d);
 }
 

@@ -241,7 +241,6 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     std::vector<std::uint32_t>&local = scratch.local, &seen = scratch.seen,
     &corner = scratch.corner, &start = scratch.start;
     std::vector<std::uint64_t>& edges = scratch.edges;
-    if (local.empty()) local.assign(out.positions.size(), kNoLocal);
     const model::SubMesh& sm = asset.submeshes[s];
     TriangleRecordSet& set = out.submeshes[s];
     set.submesh = s;
@@ -288,22 +287,32 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     // Edge matching: each record edge listed under its lower position (counting sort), then
     // within each list the edges with the same other end. Exactly two, in opposite
     // directions, of two records: neighbours. Positions get dense ids local to the submesh
-    // (`corner`, per record corner), so the lists cost the submesh's size, not the asset's.
+    // (`corner`, per record corner), so the lists cost the submesh's size, not the asset's;
+    // unless the asset has no more positions than the submesh has corners (one submesh, say):
+    // then the positions themselves serve.
     // (start[p] ends as the first entry of position p's list, start[p + 1] one past its last.)
     corner.assign(3 * n, 0);
     std::uint32_t locals = 0;
-    for (std::uint32_t r = 0; r < n; ++r)
-      if (set.records[r].eligible)
-        for (std::uint32_t k = 0; k < 3; ++k) {
-          std::uint32_t& l = local[set.records[r].position[k]];
-          if (l == kNoLocal) {
-            l = locals++;
-            seen.push_back(set.records[r].position[k]);
+    if (out.positions.size() <= 3 * n) {
+      locals = static_cast<std::uint32_t>(out.positions.size());
+      for (std::uint32_t r = 0; r < n; ++r)
+        if (set.records[r].eligible)
+          for (std::uint32_t k = 0; k < 3; ++k) corner[3 * r + k] = set.records[r].position[k];
+    } else {
+      if (local.empty()) local.assign(out.positions.size(), kNoLocal);
+      for (std::uint32_t r = 0; r < n; ++r)
+        if (set.records[r].eligible)
+          for (std::uint32_t k = 0; k < 3; ++k) {
+            std::uint32_t& l = local[set.records[r].position[k]];
+            if (l == kNoLocal) {
+              l = locals++;
+              seen.push_back(set.records[r].position[k]);
+            }
+            corner[3 * r + k] = l;
           }
-          corner[3 * r + k] = l;
-        }
-    for (std::uint32_t p : seen) local[p] = kNoLocal;
-    seen.clear();
+      for (std::uint32_t p : seen) local[p] = kNoLocal;
+      seen.clear();
+    }
     auto lower = [&](std::uint32_t r, std::uint32_t e) {
       return std::min(corner[3 * r + e], corner[3 * r + (e + 1) % 3]);
     };
