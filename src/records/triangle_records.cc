@@ -278,7 +278,8 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
         const Vec3 &a = out.positions[rec.position[0]], &b = out.positions[rec.position[1]],
                    &c = out.positions[rec.position[2]];
         Vec3 nrm = TriangleNormal(a, b, c);
-        int axis = DominantAxis(nrm);
+        const int axis = DominantAxis(nrm);
+        rec.axis = static_cast<std::uint8_t>(axis);
         valid = merge::Orient2D(Project(a, axis), Project(b, axis), Project(c, axis)) != 0;
         valid = valid && g.SkinOf(v[0]) == g.SkinOf(v[1]) && g.SkinOf(v[0]) == g.SkinOf(v[2]);
       }
@@ -346,11 +347,13 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       const Vec3& q = out.positions[rx.position[(e + 1) % 3]];
       const Vec3& c = out.positions[rx.position[(e + 2) % 3]];
       const Vec3& d = out.positions[ry.position[(f + 2) % 3]];
-      Vec3 nx = TriangleNormal(p, q, c);
-      int axis = DominantAxis(nx);
+      // A projection in which x is not degenerate: exactly coplanar, y is not either.
+      int axis = rx.axis;
       if (options.exact()) {
         if (merge::Orient3D(p, q, c, d) != 0) return false;
       } else {
+        Vec3 nx = TriangleNormal(p, q, c);
+        axis = DominantAxis(nx);
         Vec3 ny = TriangleNormal(q, p, d);
         double lx = std::sqrt(nx[0] * nx[0] + nx[1] * nx[1] + nx[2] * nx[2]);
         double ly = std::sqrt(ny[0] * ny[0] + ny[1] * ny[1] + ny[2] * ny[2]);

@@ -78,6 +78,7 @@ struct TriangleRecord {
   std::array<std::uint32_t, 3> position{};  // welded position ids
   std::int32_t region = -1;                 // -1: JL_group1; else the JL_group2 region id
   bool eligible = false;                    // non-degenerate, no moving corner
+  std::uint8_t axis = 2;  // eligible: DominantAxis of its normal (its projection is not degenerate)
   // Neighbour across edge e as record * 3 + its edge (fits: a submesh has at most 2^32 - 1
   // indices), or kNoNeighbour (open, non-manifold, or inconsistently oriented).
   static constexpr std::uint32_t kNoNeighbour = 0xFFFFFFFFu;
