@@ -275,18 +275,30 @@ std::string Optimizer::CheckAffine(RegionWork& w) {
   Point2 A = Project(P[a], w.axis), B = Project(P[b], w.axis), C = Project(P[c], w.axis);
   double det = Area2(A, B, C);
   std::uint32_t va = vertices_[At(w, a)], vb = vertices_[At(w, b)], vc = vertices_[At(w, c)];
-  // Each position's barycentric coordinates in A, B, C (the same for every element).
+  // Each position's barycentric coordinates in A, B, C (the same for every element), when
+  // an element is not the same everywhere.
   barycentric_.clear();
-  for (std::size_t i = 0; i < w.count; ++i) {
-    Point2 q = Project(P[positions[i]], w.axis);
-    barycentric_.push_back({Area2(q, B, C) / det, Area2(A, q, C) / det, Area2(A, B, q) / det});
-  }
+  auto barycentric = [&]() {
+    if (!barycentric_.empty()) return;
+    for (std::size_t i = 0; i < w.count; ++i) {
+      Point2 q = Project(P[positions[i]], w.axis);
+      barycentric_.push_back({Area2(q, B, C) / det, Area2(A, q, C) / det, Area2(A, B, q) / det});
+    }
+  };
   // The records' columns: every element but the position, in the order of vd->elements.
   const std::vector<records::GeometryRecords::Column>& columns = rec_.geometries[set.target].others;
   std::size_t column = 0;
   for (const model::VertexElement& e : vd->elements) {
     if (&e == pos) continue;
     const records::GeometryRecords::Column& col = columns[column++];
+    // The same bytes at every vertex (a flat region's normal): affine, nothing to decode.
+    const std::uint8_t* first = col.at(vertices_[w.first]);
+    std::size_t same = 1;
+    while (same < w.count &&
+           records::GeometryRecords::SameBytes(col.at(vertices_[w.first + same]), first, col.size))
+      ++same;
+    if (same == w.count) continue;
+    barycentric();
     const int comps = model::TypeInfo(e.type).components;
     const bool f32 = e.type <= model::kFloat4;  // floats decoded here, the rest by the model
     // Component k of vertex v into out[k] (written in place: no array copied per vertex).
