@@ -372,7 +372,8 @@ bool Optimizer::PinIfMinimalPair(const TriangleRecordSet& set,
   const auto& P = rec_.positions;
   const std::uint32_t p = x.position[e], q = x.position[(e + 1) % 3], c = x.position[(e + 2) % 3],
                       d = y.position[(x.neighbour[e] % 3 + 2) % 3];
-  const int axis = DominantAxis(records::TriangleNormal(P[p], P[q], P[c]));
+  // x's own projection axis: x is not degenerate there, so neither is the plane.
+  const int axis = x.axis;
   const Point2 pc = Project(P[c], axis), pd = Project(P[d], axis);
   for (std::uint32_t m : {p, q}) {
     const Point2 pm = Project(P[m], axis);
