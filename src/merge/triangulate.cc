@@ -96,8 +96,7 @@ int Sign(Int128 v) { return (v > 0) - (v < 0); }
 }  // namespace
 
 int Orient2DUncertain(const Point2& a, const Point2& b, const Point2& c) {
-  // On a line x = const or y = const (boundaries along the axes): exactly collinear.
-  if ((a.x == c.x && b.x == c.x) || (a.y == c.y && b.y == c.y)) return 0;
+  // (Orient2D has taken the points on one axis-aligned line.)
   // In integers (differences below 2^61, products below 2^122: exact in 128 bits).
   const double x[6] = {a.x, a.y, b.x, b.y, c.x, c.y};
   if (std::int64_t n[6]; CommonIntegers(x, 60, n))
@@ -107,10 +106,7 @@ int Orient2DUncertain(const Point2& a, const Point2& b, const Point2& c) {
 
 int Orient3DUncertain(const std::array<double, 3>& a, const std::array<double, 3>& b,
                       const std::array<double, 3>& c, const std::array<double, 3>& d) {
-  // In a plane x, y or z = const (walls, floors, CAD faces; most coplanar neighbours): exactly
-  // coplanar.
-  for (int k = 0; k < 3; ++k)
-    if (a[k] == b[k] && a[k] == c[k] && a[k] == d[k]) return 0;
+  // (Orient3D has taken the points in one axis-aligned plane.)
   // In integers: differences below 2^41, minors below 2^83, the determinant below 2^126.
   const double x[12] = {a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2], d[0], d[1], d[2]};
   if (std::int64_t n[12]; CommonIntegers(x, 40, n)) {

@@ -34,8 +34,9 @@ inline Point2 Project(const std::array<double, 3>& p, int axis) {
 int Orient2DExact(const Point2& a, const Point2& b, const Point2& c);
 int Orient3DExact(const std::array<double, 3>& a, const std::array<double, 3>& b,
                   const std::array<double, 3>& c, const std::array<double, 3>& d);
-// The exact predicates below decide in doubles when the sign is certain and call these
-// otherwise (out of line: rare, and kept out of the callers' loops).
+// The exact predicates below decide in doubles when the sign is certain or the points are on
+// one axis-aligned line or plane, and call these otherwise (out of line: rarer, and kept out
+// of the callers' loops).
 int Orient2DUncertain(const Point2& a, const Point2& b, const Point2& c);
 int Orient3DUncertain(const std::array<double, 3>& a, const std::array<double, 3>& b,
                       const std::array<double, 3>& c, const std::array<double, 3>& d);
@@ -60,6 +61,8 @@ inline int Orient2D(const Point2& a, const Point2& b, const Point2& c) {
   const double det = left - right;
   const double bound = kOrient2DBound * (std::fabs(left) + std::fabs(right));
   if (std::fabs(det) > bound && std::fabs(det) > kOrientTiny) return det > 0 ? 1 : -1;
+  // A line x or y = const (boundaries along the axes) here, without the call.
+  if (((a.x == c.x) & (b.x == c.x)) | ((a.y == c.y) & (b.y == c.y))) return 0;
   return Orient2DUncertain(a, b, c);
 }
 
