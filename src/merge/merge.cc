@@ -428,6 +428,14 @@ void Optimizer::Triangulate(RegionWork& w, TriangulateScratch& s) {
   std::vector<std::uint32_t>& global = s.global;  // pool index of each point
   points.clear();
   global.clear();
+  // Room for the region's largest case at once (no growth step by step).
+  points.reserve(w.count);
+  global.reserve(w.count);
+  s.segments.reserve(w.boundary_count);
+  s.want.reserve(w.boundary_count);
+  s.got.reserve(w.boundary_count);
+  s.directed.reserve(3 * w.lower_bound);
+  s.tri.triangles.reserve(w.lower_bound);
   for (std::size_t i = 0; i < w.count; ++i) {
     const std::uint32_t p = positions_[w.first + i];
     if (removable_[p]) continue;
@@ -482,6 +490,7 @@ void Optimizer::Triangulate(RegionWork& w, TriangulateScratch& s) {
   if (std::fabs(area_new - area_old) > 1e-9 * area_old)
     return Fail(w, "area differs (overlapping triangles in the region)");
   w.result.clear();
+  w.result.reserve(tri.triangles.size());
   for (const auto& t : tri.triangles)
     w.result.push_back({vertices_[global[t[0]]], vertices_[global[t[1]]], vertices_[global[t[2]]]});
   w.has_result = true;
@@ -506,12 +515,19 @@ Result<MergeReport> Optimizer::Run() {
   stamp_of_.assign(np, 0);
   slot_of_.resize(np);
   // Reserved, not touched: no page is faulted in beyond what is written.
-  std::size_t regions = 0, region_records = 0;
+  std::size_t regions = 0, region_records = 0, largest = 0;
   for (const TriangleRecordSet& set : rec_.submeshes) {
     regions += set.regions.size();
     region_records += set.group2.size();
+    for (std::size_t k = 0; k < set.regions.size(); ++k)
+      largest = std::max(largest, set.regions[k].size());
   }
   work_.reserve(regions);
+  // The per-region scratch, for the largest region's corners.
+  distinct_.reserve(3 * largest);
+  keys_.reserve(3 * largest);
+  barycentric_.reserve(3 * largest);
+  values_.reserve(4 * 3 * largest);
   positions_.reserve(3 * region_records);
   vertices_.reserve(3 * region_records);
   info_.reserve(3 * region_records);

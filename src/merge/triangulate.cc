@@ -155,8 +155,12 @@ void TriangulatePolygon(const std::vector<Point2>& points,
   }
   try {
     Cdt cdt;
-    std::vector<Cdt::Vertex_handle> handles;
-    handles.reserve(points.size());
+    // Scratch reused from call to call on this thread.
+    thread_local std::vector<Cdt::Vertex_handle> handles;
+    thread_local std::vector<Cdt::Edge> border;
+    thread_local std::vector<Cdt::Face_handle> stack;
+    handles.clear();
+    border.clear();
     for (std::uint32_t i = 0; i < points.size(); ++i) {
       Cdt::Vertex_handle v = cdt.insert(K::Point_2(points[i].x, points[i].y));
       v->info() = i;
@@ -166,7 +170,19 @@ void TriangulatePolygon(const std::vector<Point2>& points,
       result.error = "two boundary vertices project to the same point";
       return;
     }
-    for (const auto& [a, b] : segments) cdt.insert_constraint(handles[a], handles[b]);
+    for (const auto& [a, b] : segments) {
+      // Already an edge (most boundary edges are): marked on both sides as CGAL's
+      // insert_constraint would, without its per-call stack (two allocations).
+      Cdt::Face_handle f;
+      int i = 0;
+      if (cdt.dimension() == 2 && cdt.is_edge(handles[a], handles[b], f, i) &&
+          !f->is_constrained(i)) {
+        f->set_constraint(i, true);
+        f->neighbor(i)->set_constraint(cdt.mirror_index(f, i), true);
+        continue;
+      }
+      cdt.insert_constraint(handles[a], handles[b]);
+    }
     if (cdt.number_of_vertices() != points.size()) {
       result.error = "boundary edges cross";
       return;
@@ -180,8 +196,6 @@ void TriangulatePolygon(const std::vector<Point2>& points,
       return;
     }
     for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
-    std::vector<Cdt::Edge> border;
-    std::vector<Cdt::Face_handle> stack;
     MarkDomains(cdt.infinite_face(), 0, border, stack, cdt);
     for (std::size_t next = 0; next < border.size(); ++next) {
       const Cdt::Edge e = border[next];
