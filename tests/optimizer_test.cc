@@ -220,6 +220,13 @@ TEST(Optimizer, SamplesAreExactMinimalAndIdempotent) {
     ExpectExact(o);
     EXPECT_EQ(o.report.triangles_after, o.report.lower_bound_triangles);
     EXPECT_TRUE(o.report.regions_skipped.empty());
+    // The bounds are those of the optimized vertices (recomputed independently here); the
+    // merge keeps every region's corners, so they are also the input's.
+    model::Asset recomputed = o.after;
+    samples::FinishAsset(recomputed);
+    ASSERT_TRUE(o.after.bounds.has_value());
+    EXPECT_TRUE(recomputed.bounds == o.after.bounds);
+    EXPECT_TRUE(o.after.bounds == before.bounds);
     if (c.triangles_after) {
       EXPECT_EQ(o.report.triangles_after, c.triangles_after);
     }

@@ -717,10 +717,10 @@ void Optimizer::Compact() {
       }
       radius = std::max(radius, p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
     }
-    radius = std::sqrt(radius);  // the same as the largest root: the root is monotonic
   };
-  double lo0[3], hi0[3], r0;
+  double lo0[3], hi0[3], r0;  // r0, r1: squared radii (the root is taken at the end)
   box(lo0, hi0, r0, false);
+  std::vector<std::uint32_t> gone;  // positions of removed vertices
   bool drop_lod = false;
   for (std::size_t t = 0; t <= asset_.submeshes.size(); ++t) {
     model::VertexData* vd =
@@ -747,12 +747,16 @@ void Optimizer::Compact() {
     }
     std::vector<std::uint32_t> remap(vd->vertex_count);
     std::uint32_t kept = 0;
+    const std::vector<std::uint32_t>& position = rec_.geometries[t].position;
     for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
-      bool removed = used_before[v] && !used_after[v];
-      remap[v] = removed ? 0xFFFFFFFFu : kept++;
+      if (used_before[v] && !used_after[v]) {
+        remap[v] = 0xFFFFFFFFu;
+        gone.push_back(position[v]);
+      } else {
+        remap[v] = kept++;
+        alive[position[v]] = 1;
+      }
     }
-    for (std::uint32_t v = 0; v < vd->vertex_count; ++v)
-      if (remap[v] != 0xFFFFFFFFu) alive[rec_.geometries[t].position[v]] = 1;
     if (kept == vd->vertex_count) continue;
     // In place: kept vertices only move down (remap[v] <= v), bytes beyond the vertices (if
     // any) follow them as stored.
@@ -829,16 +833,25 @@ void Optimizer::Compact() {
     asset_.lod.reset();
     diag_.Warn("lod", "generated LOD levels dropped: they used vertices the optimizer removed");
   }
-  double lo1[3], hi1[3], r1;
-  box(lo1, hi1, r1, true);
-  bool same = r0 == r1;
+  // Only a position no vertex keeps can shrink the bounds, and only one that attains them
+  // (every other position is kept by some vertex).
+  bool shrinks = false;
+  for (std::uint32_t p : gone) {
+    if (alive[p]) continue;
+    const Vec3& q = rec_.positions[p];
+    for (int k = 0; k < 3; ++k) shrinks = shrinks || q[k] == lo0[k] || q[k] == hi0[k];
+    shrinks = shrinks || q[0] * q[0] + q[1] * q[1] + q[2] * q[2] == r0;
+  }
+  double lo1[3] = {lo0[0], lo0[1], lo0[2]}, hi1[3] = {hi0[0], hi0[1], hi0[2]}, r1 = r0;
+  if (shrinks) box(lo1, hi1, r1, true);
+  bool same = std::sqrt(r0) == std::sqrt(r1);
   for (int k = 0; k < 3; ++k) same = same && lo0[k] == lo1[k] && hi0[k] == hi1[k];
   if (asset_.bounds && !same) {
     for (int k = 0; k < 3; ++k) {
       asset_.bounds->min[k] = static_cast<float>(lo1[k]);
       asset_.bounds->max[k] = static_cast<float>(hi1[k]);
     }
-    asset_.bounds->radius = static_cast<float>(r1);
+    asset_.bounds->radius = static_cast<float>(std::sqrt(r1));
     diag_.Note("bounds", "bounds recomputed from the optimized vertices");
   }
 }
