@@ -39,10 +39,13 @@ double Area2(const Point2& a, const Point2& b, const Point2& c) {
 // regions do not balance, and a second thread costs its start and a fresh malloc arena
 // (page faults), more than small work gains (the bogie sample's 6,700 triangles lose).
 constexpr std::size_t kParallelRecords = 20000, kParallelRegions = 32;
+// Elements of the triangulation's scratch kept from call to call on the calling thread.
+constexpr std::size_t kKeptScratch = 1 << 16;
 
 struct BoundaryInfo {
   std::uint32_t in_count = 0, out_count = 0;
   std::uint32_t from = 0, to = 0;  // last in-neighbour / out-neighbour
+  bool through = false;            // straight between its two boundary neighbours (Through)
 };
 
 // Per region: its distinct positions (sorted), the vertex at each and the boundary edges'
@@ -82,7 +85,9 @@ class Optimizer {
   // Whether boundary position `i` (pool index) of `w` lies straight between its two
   // boundary neighbours.
   bool Through(const RegionWork& w, std::size_t i) const;
-  // Per thread, reused from region to region by Triangulate.
+  // Per thread, reused from region to region by Triangulate, and on the calling thread from
+  // call to call (small meshes would spend a tenth of their time allocating it anew); released
+  // when a region made it large.
   struct TriangulateScratch {
     std::vector<std::uint32_t> local, global;
     std::vector<Point2> points;
@@ -90,6 +95,10 @@ class Optimizer {
     std::vector<std::uint64_t> want, got, directed;
     TriangulationResult tri;
   };
+  static TriangulateScratch& ThreadScratch() {
+    thread_local TriangulateScratch scratch;
+    return scratch;
+  }
   void Triangulate(RegionWork& w, TriangulateScratch& s);
   std::uint64_t LowerBound(const RegionWork& w, std::uint64_t* signature) const;
   void Apply();
@@ -133,7 +142,6 @@ class Optimizer {
   std::uint32_t stamp_ = 0;
   std::vector<double> values_;
   std::vector<std::array<double, 3>> barycentric_;
-  std::vector<TriangulateScratch> scratch_;
   MergeReport report_;
 };
 
@@ -183,10 +191,16 @@ void Optimizer::Prepare(RegionWork& w) {
   std::size_t interior = 0;  // record edges with their neighbour in the region (two per edge)
   w.first_boundary = boundary_.size();
   const std::vector<std::uint32_t>& idx = asset_.submeshes[w.submesh].index.indices;
+  // Folds: in exact mode there are none. A region's triangles are non-degenerate and
+  // joined by exactly coplanar pairs whose third corners lie on opposite sides of the shared
+  // edge, so all lie in one plane with one orientation, and any projection in which the seed
+  // is not degenerate keeps it for all (records/triangle_records.cc). With tolerances they
+  // are tested.
+  const bool folds = !options_.exact();
   for (std::uint32_t r : w.records) {
     const TriangleRecord& t = set.records[r];
-    if (Orient2D(Project(P[t.position[0]], w.axis), Project(P[t.position[1]], w.axis),
-                 Project(P[t.position[2]], w.axis)) != w.sign)
+    if (folds && Orient2D(Project(P[t.position[0]], w.axis), Project(P[t.position[1]], w.axis),
+                          Project(P[t.position[2]], w.axis)) != w.sign)
       return Fail(w, "a triangle is folded or degenerate in the region's projection");
     for (std::uint32_t k = 0; k < 3; ++k) {
       const std::uint32_t p = t.position[k], v = idx[3 * r + k];
@@ -239,9 +253,14 @@ void Optimizer::Prepare(RegionWork& w) {
   // on the boundary): the others are at their lower bound already (every vertex a corner of
   // the boundary), and whether they fail changes nothing for their neighbours, whose shared
   // vertices such a region pins anyway.
+  // (Through is kept for ComputeRemovable, which asks it of every boundary vertex in every
+  // round.)
   bool candidate = false;
-  for (std::size_t i = w.first; i < w.first + w.count && !candidate; ++i)
-    candidate = (info_[i].in_count == 0 && info_[i].out_count == 0) || Through(w, i);
+  for (std::size_t i = w.first; i < w.first + w.count; ++i) {
+    info_[i].through = Through(w, i);
+    candidate =
+        candidate || (info_[i].in_count == 0 && info_[i].out_count == 0) || info_[i].through;
+  }
   if (!candidate) return;
   std::string attribute = CheckAffine(w);
   if (!attribute.empty())
@@ -395,7 +414,7 @@ void Optimizer::ComputeRemovable() {
       const BoundaryInfo& info = info_[i];
       if (info.in_count == 0 && info.out_count == 0) continue;
       const std::uint32_t p = positions_[i];
-      if (!Through(w, i)) blocked_[p] = 1;
+      if (!info.through) blocked_[p] = 1;
     }
   }
   for (std::size_t p = 0; p < removable_.size(); ++p)
@@ -586,9 +605,12 @@ Result<MergeReport> Optimizer::Run() {
     const unsigned threads = todo_records < kParallelRecords || todo.size() < kParallelRegions
                                  ? 1
                                  : ThreadCount(options_.threads, todo.size());
-    if (scratch_.size() < threads) scratch_.resize(threads);
     ParallelFor(todo.size(), threads,
-                [&](std::size_t i, unsigned worker) { Triangulate(*todo[i], scratch_[worker]); });
+                [&](std::size_t i, unsigned) { Triangulate(*todo[i], ThreadScratch()); });
+    // The calling thread keeps its scratch for the next call only while it is small.
+    if (TriangulateScratch& s = ThreadScratch();
+        s.points.capacity() > kKeptScratch || s.directed.capacity() > kKeptScratch)
+      s = TriangulateScratch{};
     for (const RegionWork* w : todo) new_failure = new_failure || w->failed;
     if (!new_failure) break;
   }
@@ -702,14 +724,14 @@ void Optimizer::Compact() {
   // Bounds of the welded positions that some vertex still has (every position of a
   // geometry the records cover is one of them).
   std::vector<std::uint8_t> alive(rec_.positions.size(), 0);
-  auto box = [&](double lo[3], double hi[3], double& radius, bool only_alive) {
+  auto box = [&](double lo[3], double hi[3], double& radius) {
     for (int k = 0; k < 3; ++k) {
       lo[k] = INFINITY;
       hi[k] = -INFINITY;
     }
     radius = 0;
     for (std::size_t i = 0; i < rec_.positions.size(); ++i) {
-      if (only_alive && !alive[i]) continue;
+      if (!alive[i]) continue;
       const Vec3& p = rec_.positions[i];
       for (int k = 0; k < 3; ++k) {
         lo[k] = std::min(lo[k], p[k]);
@@ -718,8 +740,6 @@ void Optimizer::Compact() {
       radius = std::max(radius, p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
     }
   };
-  double lo0[3], hi0[3], r0;  // r0, r1: squared radii (the root is taken at the end)
-  box(lo0, hi0, r0, false);
   std::vector<std::uint32_t> gone;  // positions of removed vertices
   bool drop_lod = false;
   for (std::size_t t = 0; t <= asset_.submeshes.size(); ++t) {
@@ -729,7 +749,9 @@ void Optimizer::Compact() {
                       ? &*asset_.submeshes[t - 1].geometry
                       : nullptr);
     if (!vd || !rec_.geometries[t].present) continue;
-    std::vector<std::uint8_t> used_before(vd->vertex_count, 0), used_after(vd->vertex_count, 0);
+    // A vertex goes when it lost every use: it was a corner of a triangle Apply replaced (of
+    // a merged region; every other triangle is kept as it was) and no triangle uses it now.
+    std::vector<std::uint8_t> may_go(vd->vertex_count, 0), used_after(vd->vertex_count, 0);
     std::vector<model::SubMesh*> users;
     for (std::uint32_t s = 0; s < asset_.submeshes.size(); ++s) {
       model::SubMesh& sm = asset_.submeshes[s];
@@ -737,19 +759,19 @@ void Optimizer::Compact() {
       users.push_back(&sm);
       for (std::uint32_t v : sm.index.indices)
         if (v < vd->vertex_count) used_after[v] = 1;
-      const TriangleRecordSet& set = rec_.submeshes[s];
-      // The records' triangles, as they were before Apply.
-      const std::vector<std::uint32_t>& before =
-          original_indices_[s].empty() ? sm.index.indices : original_indices_[s];
-      if (set.skip_reason.empty())
-        for (std::size_t i = 0; i < 3 * set.records.size(); ++i)
-          if (before[i] < vd->vertex_count) used_before[before[i]] = 1;
+    }
+    for (const RegionWork& w : work_) {
+      if (!w.has_result || w.failed || rec_.submeshes[w.submesh].target != t) continue;
+      const std::vector<std::uint32_t>& before = original_indices_[w.submesh];
+      for (std::uint32_t r : w.records)
+        for (std::size_t i = 3 * std::size_t{r}; i < 3 * std::size_t{r} + 3; ++i)
+          if (before[i] < vd->vertex_count) may_go[before[i]] = 1;
     }
     std::vector<std::uint32_t> remap(vd->vertex_count);
     std::uint32_t kept = 0;
     const std::vector<std::uint32_t>& position = rec_.geometries[t].position;
     for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
-      if (used_before[v] && !used_after[v]) {
+      if (may_go[v] && !used_after[v]) {
         remap[v] = 0xFFFFFFFFu;
         gone.push_back(position[v]);
       } else {
@@ -834,16 +856,21 @@ void Optimizer::Compact() {
     diag_.Warn("lod", "generated LOD levels dropped: they used vertices the optimizer removed");
   }
   // Only a position no vertex keeps can shrink the bounds, and only one that attains them
-  // (every other position is kept by some vertex).
+  // (every other position is kept by some vertex). Usually there is none: the merge keeps
+  // every region's corners.
+  std::erase_if(gone, [&](std::uint32_t p) { return alive[p] != 0; });
+  if (gone.empty()) return;
+  // (The records computed the box of all positions.)
+  const double lo0[3] = {rec_.lo[0], rec_.lo[1], rec_.lo[2]},
+               hi0[3] = {rec_.hi[0], rec_.hi[1], rec_.hi[2]}, r0 = rec_.radius2;
   bool shrinks = false;
   for (std::uint32_t p : gone) {
-    if (alive[p]) continue;
     const Vec3& q = rec_.positions[p];
     for (int k = 0; k < 3; ++k) shrinks = shrinks || q[k] == lo0[k] || q[k] == hi0[k];
     shrinks = shrinks || q[0] * q[0] + q[1] * q[1] + q[2] * q[2] == r0;
   }
   double lo1[3] = {lo0[0], lo0[1], lo0[2]}, hi1[3] = {hi0[0], hi0[1], hi0[2]}, r1 = r0;
-  if (shrinks) box(lo1, hi1, r1, true);
+  if (shrinks) box(lo1, hi1, r1);
   bool same = std::sqrt(r0) == std::sqrt(r1);
   for (int k = 0; k < 3; ++k) same = same && lo0[k] == lo1[k] && hi0[k] == hi1[k];
   if (asset_.bounds && !same) {

@@ -204,6 +204,9 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       return Column{b->data.data() + e.offset, b->vertex_size, model::TypeInfo(e.type).size};
     };
     const Column pc = column(*pos);
+    // (In locals: the positions' stores would keep the members in memory.)
+    double lo[3] = {out.lo[0], out.lo[1], out.lo[2]}, hi[3] = {out.hi[0], out.hi[1], out.hi[2]},
+           radius2 = out.radius2;
     for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
       std::array<double, 3> p;
       if (pos->type == model::kFloat3) {
@@ -221,9 +224,19 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
             const Vec3& q = out.positions[other];
             return Bits(q[0]) == bx && Bits(q[1]) == by && Bits(q[2]) == bz;
           });
-      if (id == out.positions.size()) out.positions.push_back({p[0], p[1], p[2]});
+      if (id == out.positions.size()) {
+        out.positions.push_back({p[0], p[1], p[2]});
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min(lo[k], p[k]);
+          hi[k] = std::max(hi[k], p[k]);
+        }
+        radius2 = std::max(radius2, p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      }
       g.position[v] = id;
     }
+    out.lo = {lo[0], lo[1], lo[2]};
+    out.hi = {hi[0], hi[1], hi[2]};
+    out.radius2 = radius2;
     for (const model::VertexElement& e : vd->elements)
       if (&e != pos) g.others.push_back(column(e));
     MarkMoving(asset, static_cast<std::uint16_t>(t), *vd, *pos, g.moves);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -115,7 +116,10 @@ struct TriangleRecordSet {
 
 struct AssetRecords {
   std::vector<std::array<double, 3>> positions;  // welded positions
-  std::vector<GeometryRecords> geometries;       // by target (0 shared, k submesh k-1)
+  // Their bounding box and largest squared distance from the origin (lo > hi: none).
+  std::array<double, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+  double radius2 = 0;
+  std::vector<GeometryRecords> geometries;  // by target (0 shared, k submesh k-1)
   std::vector<TriangleRecordSet> submeshes;
 };
 
