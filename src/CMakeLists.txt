@@ -26,3 +26,10 @@ target_link_libraries(meshpress_core PUBLIC Threads::Threads PRIVATE meshpress_w
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL REQUIRED)
 target_link_libraries(meshpress_core PRIVATE CGAL::CGAL)
+
+# The optimizer's loops (records, merge, the triangulation) run 2-8% faster at -O3 than at
+# RelWithDebInfo's -O2 (docs/benchmarks.md, optimizer section); the rest keeps the build
+# type's level. Floating-point results are the same (no fast-math, no FMA contraction on
+# the baseline instruction set).
+set_source_files_properties(records/triangle_records.cc merge/merge.cc merge/triangulate.cc
+  PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo,Release>:-O3>")

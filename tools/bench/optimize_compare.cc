@@ -188,7 +188,7 @@ int main(int argc, char** argv) {
       theirs_s.push_back(SimplifyAll(theirs, theirs_after));
     }
     if (ours_only) {
-      std::printf("| %s | %llu | %llu | %.3f | | | | | |\n",
+      std::printf("| %s | %llu | %llu | %.4f | | | | | |\n",
                   path.substr(path.find_last_of('/') + 1).c_str(),
                   static_cast<unsigned long long>(report->triangles_before),
                   static_cast<unsigned long long>(report->triangles_after), 1e3 * Median(ours_s));
