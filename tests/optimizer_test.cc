@@ -198,6 +198,50 @@ TEST(Records, PyramidFacesAreFiveRegions) {
   EXPECT_EQ(r->submeshes[0].group1.size(), 0u);
 }
 
+// Positions weld by their values as doubles: -0 and +0 are one position, a signalling NaN
+// and the quiet NaN its conversion to double gives are one, every other pair of bit
+// patterns stays apart (nearest floats, NaNs of other payloads or signs).
+TEST(Records, PositionsWeldByTheirValuesAsDoubles) {
+  const std::vector<std::uint32_t> x = {0x00000000u, 0x80000000u,  // +0, -0: one
+                                        0x7F800001u, 0x7FC00001u,  // sNaN, its quiet NaN: one
+                                        0x7FC00002u, 0xFFC00001u,  // other payload, other sign
+                                        0x3F800000u, 0x3F800001u,
+                                        0x7F800000u, 0xFF800000u,   // 1, next float, +inf, -inf
+                                        0x00000001u, 0x80000001u};  // +- smallest subnormal
+  MeshBuilder mb;
+  for (std::size_t t = 0; t < x.size() / 3; ++t)
+    mb.Triangle(C(0, 0, static_cast<float>(3 * t), 0, 0),
+                C(0, 0, static_cast<float>(3 * t + 1), 0, 0),
+                C(0, 0, static_cast<float>(3 * t + 2), 0, 0));
+  model::Asset a;
+  mb.Finish(a, "m");
+  model::VertexData& vd = *a.submeshes[0].geometry;
+  ASSERT_EQ(vd.vertex_count, x.size());
+  for (std::size_t v = 0; v < x.size(); ++v) {  // x as given, y = z = 1 everywhere
+    const float one = 1;
+    std::memcpy(vd.buffers[0].data.data() + 32 * v, &x[v], 4);
+    std::memcpy(vd.buffers[0].data.data() + 32 * v + 4, &one, 4);
+    std::memcpy(vd.buffers[0].data.data() + 32 * v + 8, &one, 4);
+  }
+  Result<records::AssetRecords> r = records::BuildRecords(a);
+  ASSERT_TRUE(r.ok());
+  const std::vector<std::uint32_t>& id = r->geometries[1].position;
+  ASSERT_EQ(id.size(), x.size());
+  for (std::size_t v = 0; v < x.size(); ++v)
+    for (std::size_t w = 0; w < x.size(); ++w) {
+      float fv, fw;
+      std::memcpy(&fv, &x[v], 4);
+      std::memcpy(&fw, &x[w], 4);
+      const double dv = fv, dw = fw;  // equal values (+-0), or equal NaN bits
+      const bool same = dv == dw || std::memcmp(&dv, &dw, sizeof dv) == 0;
+      EXPECT_EQ(id[v] == id[w], same) << std::hex << x[v] << " " << x[w];
+    }
+  EXPECT_EQ(id[0], id[1]);
+  EXPECT_EQ(id[2], id[3]);
+  EXPECT_NE(id[3], id[4]);
+  EXPECT_NE(id[3], id[5]);
+}
+
 struct SampleCase {
   const char* name;
   model::Asset (*make)();

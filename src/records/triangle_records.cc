@@ -63,7 +63,20 @@ class IdTable {
   std::size_t mask_ = 0;
 };
 
-std::uint64_t Bits(double d) { return std::bit_cast<std::uint64_t>(d == 0 ? 0.0 : d); }
+// The bits of d, with -0 as +0: positions weld by value.
+std::uint64_t Bits(double d) {
+  const std::uint64_t b = std::bit_cast<std::uint64_t>(d);
+  return b << 1 == 0 ? 0 : b;
+}
+
+// The bits of a float such that two floats have the same ones exactly when their doubles
+// have the same Bits: -0 as +0, and a NaN with its quiet bit set (as the conversion to
+// double sets it).
+std::uint32_t CanonicalFloatBits(std::uint32_t b) {
+  const bool nan = (b & 0x7FFFFFFFu) > 0x7F800000u;
+  b |= static_cast<std::uint32_t>(nan) << 22;
+  return b << 1 == 0 ? 0 : b;
+}
 
 // Which corners of `target` move in a pose or a morph keyframe.
 void MarkMoving(const model::Asset& asset, std::uint16_t target, const model::VertexData& vd,
@@ -209,20 +222,25 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
            radius2 = out.radius2;
     for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
       std::array<double, 3> p;
+      std::uint64_t hash;  // (the table mixes it)
       if (pos->type == model::kFloat3) {
         float f[3];
+        std::uint32_t u[3];
         std::memcpy(f, pc.at(v), sizeof f);
+        std::memcpy(u, pc.at(v), sizeof u);
         p = {f[0], f[1], f[2]};
+        // From the float bits, without the conversion on the hash's path.
+        for (std::uint32_t& b : u) b = CanonicalFloatBits(b);
+        hash = (std::uint64_t{u[0]} << 32 | u[1]) ^ (std::uint64_t{u[2]} * 0x9E3779B97F4A7C15ull);
       } else {
         const std::array<double, 4> d = model::DecodeElement(pos->type, pc.at(v));
         p = {d[0], d[1], d[2]};
+        hash = Bits(p[0]) ^ std::rotl(Bits(p[1]), 21) ^ std::rotl(Bits(p[2]), 42);
       }
-      const std::uint64_t bx = Bits(p[0]), by = Bits(p[1]), bz = Bits(p[2]);
       const std::uint32_t id = welded.FindOrInsert(
-          bx ^ std::rotl(by, 21) ^ std::rotl(bz, 42),  // the table mixes it
-          static_cast<std::uint32_t>(out.positions.size()), [&](std::uint32_t other) {
+          hash, static_cast<std::uint32_t>(out.positions.size()), [&](std::uint32_t other) {
             const Vec3& q = out.positions[other];
-            return Bits(q[0]) == bx && Bits(q[1]) == by && Bits(q[2]) == bz;
+            return Bits(q[0]) == Bits(p[0]) && Bits(q[1]) == Bits(p[1]) && Bits(q[2]) == Bits(p[2]);
           });
       if (id == out.positions.size()) {
         out.positions.push_back({p[0], p[1], p[2]});
