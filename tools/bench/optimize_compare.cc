@@ -197,7 +197,7 @@ int main(int argc, char** argv) {
     diff::DiffOptions o;
     diff::DiffReport d_ours = diff::Diff(*asset, ours, o);
     diff::DiffReport d_theirs = diff::Diff(*asset, theirs, o);
-    std::printf("| %s | %llu | %llu | %.3f | %.3f | %.2g | %llu | %.3f | %.2g |\n",
+    std::printf("| %s | %llu | %llu | %.4f | %.4f | %.2g | %llu | %.4f | %.2g |\n",
                 path.substr(path.find_last_of('/') + 1).c_str(),
                 static_cast<unsigned long long>(report->triangles_before),
                 static_cast<unsigned long long>(report->triangles_after), 1e3 * Median(ours_s),
