@@ -172,6 +172,17 @@ TEST(Predicates, IntegerEvaluationAgreesWithCgalAtItsLimits) {
   }
   EXPECT_GT(zero3, 10000);
   EXPECT_GT(zero2, 10000);
+  // A coordinate far below the window (it underflows when the others are scaled into it)
+  // must not count as 0: d is off the plane z = x by the smallest subnormal (its other
+  // coordinates are integers in the window, so only that one fails the conversion).
+  const double big = std::ldexp(1.0, 45), tiny = std::ldexp(1.0, -1074);
+  const std::array<double, 3> a{0, 0, 0}, b{big, 0, big}, c{0, big, 0};
+  for (const std::array<double, 3>& d :
+       {std::array<double, 3>{tiny, 64, 0}, std::array<double, 3>{0, 64, tiny},
+        std::array<double, 3>{tiny, 64, tiny}}) {
+    EXPECT_EQ(merge::Orient3D(a, b, c, d), merge::Orient3DExact(a, b, c, d));
+    EXPECT_EQ(merge::Orient3D(a, b, c, d) == 0, d[0] == d[2]);
+  }
 }
 
 TEST(Records, GroupsAndRegionsOfTheHorseshoe) {

@@ -67,27 +67,57 @@ __extension__ typedef __int128 Int128;
 // are such (the significant bits of all of `x` fit in one window of `limit` bits); false
 // otherwise (or for inf / NaN). Meshes' coordinates are floats of similar magnitudes: a few
 // dozen bits in all.
-template <int n>
-bool CommonIntegers(const double (&x)[n], int limit, std::int64_t (&out)[n]) {
+template <int limit, int n>
+bool CommonIntegers(const double (&x)[n], std::int64_t (&out)[n]) {
+  static_assert(limit < 63);
   int top = 0;  // the largest biased exponent: every |x[i]| < 2^(top - 1022)
+  if constexpr (limit <= 50) {
+    // Of the largest magnitude, in four independent chains (a NaN may be passed over here: it
+    // fails the test below).
+    double largest[4] = {0, 0, 0, 0};
 #pragma GCC unroll 12
-  for (double v : x)
-    top = std::max(top, static_cast<int>(std::bit_cast<std::uint64_t>(v) >> 52 & 0x7FF));
+    for (int i = 0; i < n; ++i) largest[i % 4] = std::max(largest[i % 4], std::fabs(x[i]));
+    const double m = std::max(std::max(largest[0], largest[1]), std::max(largest[2], largest[3]));
+    top = static_cast<int>(std::bit_cast<std::uint64_t>(m) >> 52);
+  } else {
+#pragma GCC unroll 12
+    for (double v : x)
+      top = std::max(top, static_cast<int>(std::bit_cast<std::uint64_t>(v) >> 52 & 0x7FF));
+  }
   if (top == 0x7FF) return false;
   // 2^(limit - (top - 1022)) puts the largest below 2^limit; it must be a normal double.
   const int e = limit - (top - 1022) + 1023;
   if (e <= 0 || e >= 0x7FF) return false;
   const double scale = std::bit_cast<double>(static_cast<std::uint64_t>(e) << 52);
-  double y[n];
-#pragma GCC unroll 12
-  for (int i = 0; i < n; ++i) {
-    y[i] = x[i] * scale;  // exact unless it underflows, and then it is not a nonzero integer
-    out[i] = static_cast<std::int64_t>(y[i]);
-  }
   bool ok = true;  // without branches: they would be mispredicted
+  if constexpr (limit <= 50) {
+    // |y| < 2^51: y + 1.5 * 2^52 rounds y to an integer, which its low bits hold, and y is
+    // that integer exactly when the difference is +0 (a NaN leaves bits set). Bit operations,
+    // not compares: the compares' flags would chain.
+    constexpr double kRound = 0x1.8p52;
+    std::uint64_t inexact = 0;
 #pragma GCC unroll 12
-  for (int i = 0; i < n; ++i)
-    ok &= (static_cast<double>(out[i]) == y[i]) & ((out[i] != 0) | (x[i] == 0));
+    for (int i = 0; i < n; ++i) {
+      const double y = x[i] * scale;  // exact unless it underflows
+      const double t = y + kRound;
+      out[i] = std::bit_cast<std::int64_t>(t) - std::bit_cast<std::int64_t>(kRound);
+      inexact |= std::bit_cast<std::uint64_t>((t - kRound) - y);
+    }
+    ok = inexact == 0;
+    // Below 1 (the largest is 2^limit or more) a nonzero x can underflow to 0.
+    if (scale < 1)
+      for (int i = 0; i < n; ++i) ok &= (out[i] != 0) | (x[i] == 0);
+  } else {
+    double y[n];
+#pragma GCC unroll 12
+    for (int i = 0; i < n; ++i) {
+      y[i] = x[i] * scale;  // exact unless it underflows, and then it is not a nonzero integer
+      out[i] = static_cast<std::int64_t>(y[i]);
+    }
+#pragma GCC unroll 12
+    for (int i = 0; i < n; ++i)
+      ok &= (static_cast<double>(out[i]) == y[i]) & ((out[i] != 0) | (x[i] == 0));
+  }
   return ok;
 }
 
@@ -99,7 +129,7 @@ int Orient2DUncertain(const Point2& a, const Point2& b, const Point2& c) {
   // (Orient2D has taken the points on one axis-aligned line.)
   // In integers (differences below 2^61, products below 2^122: exact in 128 bits).
   const double x[6] = {a.x, a.y, b.x, b.y, c.x, c.y};
-  if (std::int64_t n[6]; CommonIntegers(x, 60, n))
+  if (std::int64_t n[6]; CommonIntegers<60>(x, n))
     return Sign(Int128{n[0] - n[4]} * (n[3] - n[5]) - Int128{n[1] - n[5]} * (n[2] - n[4]));
   return Orient2DExact(a, b, c);
 }
@@ -109,7 +139,7 @@ int Orient3DUncertain(const std::array<double, 3>& a, const std::array<double, 3
   // (Orient3D has taken the points in one axis-aligned plane.)
   // In integers: differences below 2^41, minors below 2^83, the determinant below 2^126.
   const double x[12] = {a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2], d[0], d[1], d[2]};
-  if (std::int64_t n[12]; CommonIntegers(x, 40, n)) {
+  if (std::int64_t n[12]; CommonIntegers<40>(x, n)) {
     const std::int64_t u[3] = {n[3] - n[0], n[4] - n[1], n[5] - n[2]},
                        v[3] = {n[6] - n[0], n[7] - n[1], n[8] - n[2]},
                        w[3] = {n[9] - n[0], n[10] - n[1], n[11] - n[2]};
