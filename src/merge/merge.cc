@@ -45,6 +45,7 @@ constexpr std::size_t kKeptScratch = 1 << 16;
 struct BoundaryInfo {
   std::uint32_t in_count = 0, out_count = 0;
   std::uint32_t from = 0, to = 0;  // last in-neighbour / out-neighbour
+  std::uint32_t to_slot = 0;       // the pool index of `to`
   bool through = false;            // straight between its two boundary neighbours (Through)
 };
 
@@ -134,6 +135,9 @@ class Optimizer {
   std::vector<std::uint32_t> positions_, vertices_;
   std::vector<BoundaryInfo> info_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary_;
+  // The pool indices of each boundary edge's ends (set once the region's positions are
+  // sorted; not for a region that failed before).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary_slots_;
   // Scratch reused from region to region.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> distinct_;  // (position, vertex)
   std::vector<std::uint64_t> keys_;
@@ -233,11 +237,17 @@ void Optimizer::Prepare(RegionWork& w) {
     info_.emplace_back();
   }
   w.count = positions_.size() - w.first;
-  for (auto [a, b] : Boundary(w)) {
-    BoundaryInfo& out = info_[w.first + slot_of_[a]];
+  boundary_slots_.resize(boundary_.size());
+  for (std::size_t k = w.first_boundary; k < w.first_boundary + w.boundary_count; ++k) {
+    const auto [a, b] = boundary_[k];
+    const auto slot_a = static_cast<std::uint32_t>(w.first + slot_of_[a]),
+               slot_b = static_cast<std::uint32_t>(w.first + slot_of_[b]);
+    boundary_slots_[k] = {slot_a, slot_b};
+    BoundaryInfo& out = info_[slot_a];
     ++out.out_count;
     out.to = b;
-    BoundaryInfo& in = info_[w.first + slot_of_[b]];
+    out.to_slot = slot_b;
+    BoundaryInfo& in = info_[slot_b];
     ++in.in_count;
     in.from = a;
   }
@@ -464,12 +474,17 @@ void Optimizer::Triangulate(RegionWork& w, TriangulateScratch& s) {
   }
   std::vector<std::pair<std::uint32_t, std::uint32_t>>& segments = s.segments;
   segments.clear();
-  for (auto [a, b] : Boundary(w)) {
+  for (std::size_t k = w.first_boundary; k < w.first_boundary + w.boundary_count; ++k) {
+    auto [a, b] = boundary_[k];
+    auto [slot_a, slot_b] = boundary_slots_[k];
     if (removable_[a]) continue;
     std::size_t guard = 0;
-    while (removable_[b] && guard++ <= w.boundary_count) b = info_[At(w, b)].to;
+    while (removable_[b] && guard++ <= w.boundary_count) {
+      slot_b = info_[slot_b].to_slot;
+      b = positions_[slot_b];
+    }
     if (removable_[b]) return Fail(w, "a boundary loop lost all its vertices");
-    segments.push_back({local[At(w, a) - w.first], local[At(w, b) - w.first]});
+    segments.push_back({local[slot_a - w.first], local[slot_b - w.first]});
   }
   w.has_result = false;
   TriangulationResult& tri = s.tri;
@@ -551,6 +566,7 @@ Result<MergeReport> Optimizer::Run() {
   vertices_.reserve(3 * region_records);
   info_.reserve(3 * region_records);
   boundary_.reserve(3 * region_records);
+  boundary_slots_.reserve(3 * region_records);
   // Every triangle of every submesh counts, whatever its operation.
   for (std::uint32_t s = 0; s < asset_.submeshes.size(); ++s) {
     const model::SubMesh& sm = asset_.submeshes[s];
