@@ -44,8 +44,7 @@ constexpr std::size_t kKeptScratch = 1 << 16;
 
 struct BoundaryInfo {
   std::uint32_t in_count = 0, out_count = 0;
-  std::uint32_t from = 0, to = 0;  // last in-neighbour / out-neighbour
-  std::uint32_t to_slot = 0;       // the pool index of `to`
+  std::uint32_t from = 0, to = 0;  // pool indices of the last in-neighbour / out-neighbour
   bool through = false;            // straight between its two boundary neighbours (Through)
 };
 
@@ -111,6 +110,7 @@ class Optimizer {
   std::span<const std::uint32_t> Positions(const RegionWork& w) const {
     return {positions_.data() + w.first, w.count};
   }
+  // The region's boundary edges, as pool indices (after Prepare).
   std::span<const std::pair<std::uint32_t, std::uint32_t>> Boundary(const RegionWork& w) const {
     return {boundary_.data() + w.first_boundary, w.boundary_count};
   }
@@ -134,10 +134,10 @@ class Optimizer {
   // Pools of every region's positions, vertices, boundary ends and boundary edges.
   std::vector<std::uint32_t> positions_, vertices_;
   std::vector<BoundaryInfo> info_;
+  // Each region's directed boundary edges: welded positions while Prepare collects them, the
+  // pool indices of those positions once it has sorted them (a region that failed before
+  // keeps positions, and is not read again).
   std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary_;
-  // The pool indices of each boundary edge's ends (set once the region's positions are
-  // sorted; not for a region that failed before).
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary_slots_;
   // Scratch reused from region to region.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> distinct_;  // (position, vertex)
   std::vector<std::uint64_t> keys_;
@@ -237,17 +237,15 @@ void Optimizer::Prepare(RegionWork& w) {
     info_.emplace_back();
   }
   w.count = positions_.size() - w.first;
-  boundary_slots_.resize(boundary_.size());
+  // (The region's boundary edges become pool indices here.)
   for (std::size_t k = w.first_boundary; k < w.first_boundary + w.boundary_count; ++k) {
-    const auto [a, b] = boundary_[k];
-    const auto slot_a = static_cast<std::uint32_t>(w.first + slot_of_[a]),
-               slot_b = static_cast<std::uint32_t>(w.first + slot_of_[b]);
-    boundary_slots_[k] = {slot_a, slot_b};
-    BoundaryInfo& out = info_[slot_a];
+    auto& [a, b] = boundary_[k];
+    a = static_cast<std::uint32_t>(w.first + slot_of_[a]);
+    b = static_cast<std::uint32_t>(w.first + slot_of_[b]);
+    BoundaryInfo& out = info_[a];
     ++out.out_count;
     out.to = b;
-    out.to_slot = slot_b;
-    BoundaryInfo& in = info_[slot_b];
+    BoundaryInfo& in = info_[b];
     ++in.in_count;
     in.from = a;
   }
@@ -378,8 +376,8 @@ bool Optimizer::Through(const RegionWork& w, std::size_t i) const {
   const BoundaryInfo& info = info_[i];
   if (info.in_count != 1 || info.out_count != 1) return false;
   const auto& P = rec_.positions;
-  Point2 u = Project(P[info.from], w.axis), m = Project(P[positions_[i]], w.axis),
-         v = Project(P[info.to], w.axis);
+  Point2 u = Project(P[positions_[info.from]], w.axis), m = Project(P[positions_[i]], w.axis),
+         v = Project(P[positions_[info.to]], w.axis);
   return Orient2D(u, m, v) == 0 && (((u.x < m.x && m.x < v.x) || (v.x < m.x && m.x < u.x)) ||
                                     ((u.y < m.y && m.y < v.y) || (v.y < m.y && m.y < u.y)));
 }
@@ -474,17 +472,12 @@ void Optimizer::Triangulate(RegionWork& w, TriangulateScratch& s) {
   }
   std::vector<std::pair<std::uint32_t, std::uint32_t>>& segments = s.segments;
   segments.clear();
-  for (std::size_t k = w.first_boundary; k < w.first_boundary + w.boundary_count; ++k) {
-    auto [a, b] = boundary_[k];
-    auto [slot_a, slot_b] = boundary_slots_[k];
-    if (removable_[a]) continue;
+  for (auto [a, b] : Boundary(w)) {  // pool indices
+    if (removable_[positions_[a]]) continue;
     std::size_t guard = 0;
-    while (removable_[b] && guard++ <= w.boundary_count) {
-      slot_b = info_[slot_b].to_slot;
-      b = positions_[slot_b];
-    }
-    if (removable_[b]) return Fail(w, "a boundary loop lost all its vertices");
-    segments.push_back({local[slot_a - w.first], local[slot_b - w.first]});
+    while (removable_[positions_[b]] && guard++ <= w.boundary_count) b = info_[b].to;
+    if (removable_[positions_[b]]) return Fail(w, "a boundary loop lost all its vertices");
+    segments.push_back({local[a - w.first], local[b - w.first]});
   }
   w.has_result = false;
   TriangulationResult& tri = s.tri;
@@ -566,7 +559,6 @@ Result<MergeReport> Optimizer::Run() {
   vertices_.reserve(3 * region_records);
   info_.reserve(3 * region_records);
   boundary_.reserve(3 * region_records);
-  boundary_slots_.reserve(3 * region_records);
   // Every triangle of every submesh counts, whatever its operation.
   for (std::uint32_t s = 0; s < asset_.submeshes.size(); ++s) {
     const model::SubMesh& sm = asset_.submeshes[s];
