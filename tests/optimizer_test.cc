@@ -4,7 +4,9 @@
 // hard cases of issue 4 (concave faces, holes, seams, slivers, non-manifold edges...).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <functional>
 
@@ -251,6 +253,105 @@ TEST(Records, PositionsWeldByTheirValuesAsDoubles) {
   EXPECT_EQ(id[2], id[3]);
   EXPECT_NE(id[3], id[4]);
   EXPECT_NE(id[3], id[5]);
+}
+
+// The neighbours the records must have, by brute force: record edges x and y are neighbours
+// when they are the only two eligible records' edges between their two welded ends, run in
+// opposite directions and belong to two records.
+std::vector<std::uint32_t> BruteForceNeighbours(const records::TriangleRecordSet& set) {
+  const std::uint32_t none = records::TriangleRecord::kNoNeighbour;
+  std::vector<std::uint32_t> out(3 * set.records.size(), none);
+  auto ends = [&](std::uint32_t x) {
+    const records::TriangleRecord& r = set.records[x / 3];
+    return std::minmax(r.position[x % 3], r.position[(x % 3 + 1) % 3]);
+  };
+  for (std::uint32_t x = 0; x < out.size(); ++x) {
+    if (!set.records[x / 3].eligible) continue;
+    std::vector<std::uint32_t> same;
+    for (std::uint32_t y = 0; y < out.size(); ++y)
+      if (set.records[y / 3].eligible && ends(y) == ends(x)) same.push_back(y);
+    if (same.size() != 2) continue;
+    const std::uint32_t y = same[0] == x ? same[1] : same[0];
+    if (y / 3 != x / 3 && set.records[x / 3].position[x % 3] != set.records[y / 3].position[y % 3])
+      out[x] = y;
+  }
+  return out;
+}
+
+// Submeshes match their record edges in a hash table up to RecordOptions::hashed_edge_records
+// triangles, by sorting above: both give the same records (exact and with tolerances) on
+// every corpus mesh and the samples, and the neighbours of the brute-force definition on the
+// small ones, among them a mesh with edges of three and four triangles, a duplicated
+// triangle and a flipped one.
+TEST(Records, HashedAndSortedEdgeMatchingAgree) {
+  std::vector<std::pair<std::string, model::Asset>> cases;
+  for (const char* sub : {"ogre", "3ds"})
+    for (const auto& path : testing::CorpusFiles(sub)) {
+      Diagnostics diag;
+      Result<model::Asset> a = formats::ReadAsset(path.string(), testing::ReadBytes(path), diag);
+      if (a.ok()) cases.emplace_back(path.filename().string(), std::move(*a));
+    }
+  ASSERT_GT(cases.size(), 40u);
+  cases.emplace_back("pyramid", samples::Pyramid());
+  cases.emplace_back("horseshoe", samples::Horseshoe());
+  cases.emplace_back("bogie", samples::BogiePart(1));
+  cases.emplace_back("awkward", Build([](MeshBuilder& mb) {
+                       for (int i = 0; i < 4; ++i)
+                         for (int j = 0; j < 2; ++j) Cell(mb, i, j);
+                       // Fins on y = 0.25: one over x in [0, 0.25] (three triangles on that
+                       // edge), two over x in [0.5, 0.75] (four).
+                       const std::array<float, 3> n{0, -1, 0};
+                       for (float x0 : {0.0f, 0.5f, 0.5f}) {
+                         const float x1 = x0 + 0.25f, h = x0 == 0 ? 0.25f : 0.5f;
+                         mb.Triangle(C(x0, 0.25f, 0, x0, 0, n), C(x1, 0.25f, 0, x1, 0, n),
+                                     C(x1, 0.25f, h, x1, h, n));
+                       }
+                       Cell(mb, 5, 0);  // a duplicated cell: its edges have three or four
+                       Cell(mb, 5, 0);
+                       // A flipped triangle beside the grid: the edge it shares with the
+                       // grid runs the same way in both.
+                       mb.Triangle(C(1, 0, 0, 0, 0), C(1, 0.25f, 0, 0, 0.25f),
+                                   C(1.25f, 0.125f, 0, 0.25f, 0.125f));
+                     }));
+  std::size_t brute_checked = 0, neighbours = 0;
+  for (const auto& [name, a] : cases)
+    for (const double tolerance : {0.0, 1.0}) {
+      SCOPED_TRACE(name + (tolerance > 0 ? " with tolerances" : ""));
+      records::RecordOptions hashed{.angle_degrees = tolerance, .distance = 1e-3 * tolerance},
+          sorted = hashed;
+      hashed.hashed_edge_records = SIZE_MAX;
+      sorted.hashed_edge_records = 0;
+      Result<records::AssetRecords> h = records::BuildRecords(a, hashed),
+                                    s = records::BuildRecords(a, sorted);
+      ASSERT_TRUE(h.ok());
+      ASSERT_TRUE(s.ok());
+      ASSERT_EQ(h->submeshes.size(), s->submeshes.size());
+      for (std::size_t k = 0; k < h->submeshes.size(); ++k) {
+        const records::TriangleRecordSet &hk = h->submeshes[k], &sk = s->submeshes[k];
+        ASSERT_EQ(hk.records.size(), sk.records.size());
+        const bool brute = hk.records.size() <= 2000;
+        const std::vector<std::uint32_t> expected =
+            brute ? BruteForceNeighbours(hk) : std::vector<std::uint32_t>{};
+        brute_checked += brute ? hk.records.size() : 0;
+        for (std::size_t r = 0; r < hk.records.size(); ++r) {
+          const records::TriangleRecord &x = hk.records[r], &y = sk.records[r];
+          ASSERT_EQ(x.neighbour, y.neighbour) << "submesh " << k << " record " << r;
+          ASSERT_EQ(x.mergeable, y.mergeable) << "submesh " << k << " record " << r;
+          ASSERT_EQ(x.region, y.region) << "submesh " << k << " record " << r;
+          for (int e = 0; e < 3; ++e) {
+            neighbours += x.has_neighbour(e);
+            if (brute) {
+              ASSERT_EQ(x.neighbour[e], expected[3 * r + e]) << "record " << r;
+            }
+          }
+        }
+        EXPECT_EQ(hk.group1, sk.group1);
+        EXPECT_EQ(hk.group2, sk.group2);
+        EXPECT_EQ(hk.regions.size(), sk.regions.size());
+      }
+    }
+  EXPECT_GT(brute_checked, 10000u);
+  EXPECT_GT(neighbours, 500000u);
 }
 
 struct SampleCase {

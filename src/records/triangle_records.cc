@@ -135,6 +135,151 @@ struct UnionFind {
   }
 };
 
+// Scratch of the edge matching, reused from submesh to submesh.
+struct EdgeScratch {
+  std::vector<std::uint32_t> table, local, seen, corner, start, pairs;  // (pairs: hashed)
+  std::vector<std::uint64_t> edges;
+};
+
+constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+constexpr std::uint32_t kNoNeighbour = TriangleRecord::kNoNeighbour;
+
+// The two edge matchings below give the same result: they call link(x, y) once for every
+// pair of record edges x < y (as record * 3 + edge) that are the only two eligible records'
+// edges between their two welded ends, in some order, and leave every other neighbour field
+// as they found it (none). (The hashed one has set x's and y's to each other before.)
+
+// In a hash table keyed by the two ends, each slot holding the first edge with its key; a
+// record's neighbour field pairs it with the second. Fewer passes than the lists and fewer
+// mispredicted branches: faster while the table is small (see RecordOptions).
+template <class Link>
+void MatchEdgesHashed(std::vector<TriangleRecord>& records, EdgeScratch& s, Link link) {
+  const std::size_t n = records.size();
+  // Sparse: at most 3n distinct edges (unconnected triangles), so the load stays below 3/8,
+  // and a closed surface's 1.5n below 3/16 (measured: 4n slots 5% slower on 1,000 triangles).
+  const int bits = static_cast<int>(std::bit_width(std::max<std::size_t>(16, 8 * n) - 1));
+  s.table.assign(std::size_t{1} << bits, kNone);
+  const std::size_t mask = s.table.size() - 1;
+  auto key_of = [](std::uint32_t a, std::uint32_t b) {  // (min, max) without a branch
+    const std::uint32_t swap = (a ^ b) & (0u - static_cast<std::uint32_t>(b < a));
+    return std::uint64_t{a ^ swap} << 32 | (b ^ swap);
+  };
+  auto ends = [&](std::uint32_t x) {
+    const TriangleRecord& rec = records[x / 3];
+    return key_of(rec.position[x % 3], rec.position[(x % 3 + 1) % 3]);
+  };
+  for (std::uint32_t r = 0; r < n; ++r) {
+    TriangleRecord& rec = records[r];
+    if (!rec.eligible) continue;
+    for (std::uint32_t e = 0; e < 3; ++e) {
+      const std::uint64_t key = key_of(rec.position[e], rec.position[(e + 1) % 3]);
+      const std::uint32_t x = 3 * r + e;
+      for (std::size_t i = (key * 0x9E3779B97F4A7C15ull) >> (64 - bits);; i = (i + 1) & mask) {
+        const std::uint32_t first = s.table[i];
+        if (first == kNone) {
+          s.table[i] = x;
+          break;
+        }
+        if (ends(first) != key) continue;
+        std::uint32_t& partner = records[first / 3].neighbour[first % 3];
+        if (partner == kNoNeighbour) {  // (until the end: the first's partner, and back)
+          partner = x;
+          rec.neighbour[e] = first;
+          s.pairs.push_back(first);
+        } else if (partner != first) {  // a third edge: the first is marked as its own
+          records[partner / 3].neighbour[partner % 3] = kNoNeighbour;
+          partner = first;
+        }
+        break;
+      }
+    }
+  }
+  for (const std::uint32_t x : s.pairs) {
+    std::uint32_t& y = records[x / 3].neighbour[x % 3];
+    if (y == x)
+      y = kNoNeighbour;
+    else
+      link(x, y);
+  }
+}
+
+// Each record edge listed under its lower end (a counting sort), then within each list the
+// edges with the same other end (sorted). The lists follow the positions' order, usually the
+// surface's, so their accesses are mostly sequential where a hash table's are random. Positions get
+// dense ids local to the submesh
+// (`corner`, per record corner), so the lists cost the submesh's size, not the asset's;
+// unless the asset has no more positions than the submesh has corners (one submesh, say):
+// then the positions themselves serve.
+template <class Link>
+void MatchEdgesSorted(std::vector<TriangleRecord>& records, std::size_t positions, EdgeScratch& s,
+                      Link link) {
+  const std::uint32_t n = static_cast<std::uint32_t>(records.size());
+  std::vector<std::uint32_t>& corner = s.corner;
+  corner.assign(3 * std::size_t{n}, 0);
+  std::uint32_t locals = 0;
+  if (positions <= 3 * std::size_t{n}) {
+    locals = static_cast<std::uint32_t>(positions);
+    for (std::uint32_t r = 0; r < n; ++r)
+      if (records[r].eligible)
+        for (std::uint32_t k = 0; k < 3; ++k) corner[3 * r + k] = records[r].position[k];
+  } else {
+    if (s.local.empty()) s.local.assign(positions, kNone);
+    for (std::uint32_t r = 0; r < n; ++r)
+      if (records[r].eligible)
+        for (std::uint32_t k = 0; k < 3; ++k) {
+          std::uint32_t& l = s.local[records[r].position[k]];
+          if (l == kNone) {
+            l = locals++;
+            s.seen.push_back(records[r].position[k]);
+          }
+          corner[3 * r + k] = l;
+        }
+    for (std::uint32_t p : s.seen) s.local[p] = kNone;
+    s.seen.clear();
+  }
+  auto lower = [&](std::uint32_t r, std::uint32_t e) {
+    return std::min(corner[3 * r + e], corner[3 * r + (e + 1) % 3]);
+  };
+  // (start[p] ends as the first entry of position p's list, start[p + 1] one past its last.)
+  std::vector<std::uint32_t>& start = s.start;
+  start.assign(std::size_t{locals} + 1, 0);
+  for (std::uint32_t r = 0; r < n; ++r)
+    if (records[r].eligible)
+      for (std::uint32_t e = 0; e < 3; ++e) ++start[lower(r, e)];
+  for (std::size_t i = 1; i + 1 < start.size(); ++i) start[i] += start[i - 1];
+  if (start.size() > 1) start.back() = start[start.size() - 2];
+  // Each entry: the edge's other end (high half) and the edge (low half), so that a list is
+  // grouped by sorting it, without looking anything up.
+  s.edges.resize(start.back());
+  for (std::uint32_t r = n; r-- > 0;)
+    if (records[r].eligible)
+      for (std::uint32_t e = 3; e-- > 0;) {
+        const std::uint64_t upper = std::max(corner[3 * r + e], corner[3 * r + (e + 1) % 3]);
+        s.edges[--start[lower(r, e)]] = upper << 32 | (3 * r + e);
+      }
+  for (std::size_t p = 0; p + 1 < start.size(); ++p) {
+    std::uint64_t* const b = s.edges.data() + start[p];
+    const std::size_t count = start[p + 1] - start[p];
+    if (count < 2) continue;
+    if (count <= 16) {  // insertion sort, shifting (swaps of neighbours stall on stores)
+      for (std::size_t i = 1; i < count; ++i) {
+        const std::uint64_t v = b[i];
+        std::size_t j = i;
+        for (; j > 0 && v < b[j - 1]; --j) b[j] = b[j - 1];
+        b[j] = v;
+      }
+    } else {
+      std::sort(b, b + count);
+    }
+    for (std::size_t i = 0; i < count;) {
+      std::size_t j = i + 1;
+      while (j < count && b[j] >> 32 == b[i] >> 32) ++j;
+      if (j - i == 2) link(static_cast<std::uint32_t>(b[i]), static_cast<std::uint32_t>(b[i + 1]));
+      i = j;
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<std::array<std::uint32_t, 3>> SubmeshTriangles(const model::SubMesh& sm,
@@ -262,16 +407,8 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
 
   const double cos_limit = std::cos(options.angle_degrees * std::numbers::pi / 180.0);
   // Per submesh, independently (in parallel for big meshes): records, neighbours, regions.
-  constexpr std::uint32_t kNoLocal = 0xFFFFFFFFu;
-  struct Scratch {  // of the edge matching, reused from submesh to submesh
-    std::vector<std::uint32_t> local, seen, corner, start;
-    std::vector<std::uint64_t> edges;
-  };
   out.submeshes.resize(asset.submeshes.size());
-  auto build = [&](std::uint32_t s, Scratch& scratch) {
-    std::vector<std::uint32_t>&local = scratch.local, &seen = scratch.seen,
-    &corner = scratch.corner, &start = scratch.start;
-    std::vector<std::uint64_t>& edges = scratch.edges;
+  auto build = [&](std::uint32_t s, EdgeScratch& scratch) {
     const model::SubMesh& sm = asset.submeshes[s];
     TriangleRecordSet& set = out.submeshes[s];
     set.submesh = s;
@@ -316,53 +453,6 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       }
       rec.eligible = valid;
     }
-    // Edge matching: each record edge listed under its lower position (counting sort), then
-    // within each list the edges with the same other end. Exactly two, in opposite
-    // directions, of two records: neighbours. Positions get dense ids local to the submesh
-    // (`corner`, per record corner), so the lists cost the submesh's size, not the asset's;
-    // unless the asset has no more positions than the submesh has corners (one submesh, say):
-    // then the positions themselves serve.
-    // (start[p] ends as the first entry of position p's list, start[p + 1] one past its last.)
-    corner.assign(3 * n, 0);
-    std::uint32_t locals = 0;
-    if (out.positions.size() <= 3 * n) {
-      locals = static_cast<std::uint32_t>(out.positions.size());
-      for (std::uint32_t r = 0; r < n; ++r)
-        if (set.records[r].eligible)
-          for (std::uint32_t k = 0; k < 3; ++k) corner[3 * r + k] = set.records[r].position[k];
-    } else {
-      if (local.empty()) local.assign(out.positions.size(), kNoLocal);
-      for (std::uint32_t r = 0; r < n; ++r)
-        if (set.records[r].eligible)
-          for (std::uint32_t k = 0; k < 3; ++k) {
-            std::uint32_t& l = local[set.records[r].position[k]];
-            if (l == kNoLocal) {
-              l = locals++;
-              seen.push_back(set.records[r].position[k]);
-            }
-            corner[3 * r + k] = l;
-          }
-      for (std::uint32_t p : seen) local[p] = kNoLocal;
-      seen.clear();
-    }
-    auto lower = [&](std::uint32_t r, std::uint32_t e) {
-      return std::min(corner[3 * r + e], corner[3 * r + (e + 1) % 3]);
-    };
-    start.assign(std::size_t{locals} + 1, 0);
-    for (std::uint32_t r = 0; r < n; ++r)
-      if (set.records[r].eligible)
-        for (std::uint32_t e = 0; e < 3; ++e) ++start[lower(r, e)];
-    for (std::size_t i = 1; i + 1 < start.size(); ++i) start[i] += start[i - 1];
-    if (start.size() > 1) start.back() = start[start.size() - 2];
-    // Each entry: the edge's other end (high half) and the edge (low half), so that a list
-    // is grouped by sorting it, without looking anything up.
-    edges.resize(start.back());
-    for (std::uint32_t r = static_cast<std::uint32_t>(n); r-- > 0;)
-      if (set.records[r].eligible)
-        for (std::uint32_t e = 3; e-- > 0;) {
-          const std::uint64_t upper = std::max(corner[3 * r + e], corner[3 * r + (e + 1) % 3]);
-          edges[--start[lower(r, e)]] = upper << 32 | (3 * r + e);
-        }
     // The merge conditions of neighbours x (of the lower record) and y: attributes
     // continuous (the same attributes and skin at both ends: x's corner e sits where y's
     // f+1; a record's corners share one skin), one 3DS smoothing mask (a
@@ -396,44 +486,29 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
                  merge::Orient2D(Project(p, axis), Project(q, axis), Project(d, axis)) <
              0;
     };
-    // Exact mode: regions are the classes of mergeable pairs, united as they are found (a
-    // class's root is its lowest record whatever the order).
+    // Edge matching: neighbours are pairs of edges, the only two between their ends, in
+    // opposite directions (they start at different ends), of two records. Exact mode:
+    // regions are the classes of mergeable pairs, united as they are found (a class's root
+    // is its lowest record whatever the order).
     UnionFind uf(options.exact() ? n : 0);
-    for (std::size_t p = 0; p + 1 < start.size(); ++p) {
-      std::uint64_t* const b = edges.data() + start[p];
-      const std::size_t count = start[p + 1] - start[p];
-      if (count < 2) continue;
-      if (count <= 16) {  // insertion sort, shifting (swaps of neighbours stall on stores)
-        for (std::size_t i = 1; i < count; ++i) {
-          const std::uint64_t v = b[i];
-          std::size_t j = i;
-          for (; j > 0 && v < b[j - 1]; --j) b[j] = b[j - 1];
-          b[j] = v;
-        }
-      } else {
-        std::sort(b, b + count);
+    auto link = [&](std::uint32_t x, std::uint32_t y) __attribute__((always_inline)) {
+      TriangleRecord &rx = set.records[x / 3], &ry = set.records[y / 3];
+      if (x / 3 == y / 3 || rx.position[x % 3] == ry.position[y % 3]) {
+        rx.neighbour[x % 3] = ry.neighbour[y % 3] = kNoNeighbour;
+        return;
       }
-      for (std::size_t i = 0; i < count;) {
-        std::size_t j = i + 1;
-        while (j < count && b[j] >> 32 == b[i] >> 32) ++j;
-        if (j - i == 2) {
-          const std::uint32_t x = static_cast<std::uint32_t>(b[i]),
-                              y = static_cast<std::uint32_t>(b[i + 1]);
-          // Opposite directions (they start at different ends), two records.
-          if (corner[x] != corner[y] && x / 3 != y / 3) {
-            const bool m = mergeable(x, y);
-            TriangleRecord &rx = set.records[x / 3], &ry = set.records[y / 3];
-            rx.neighbour[x % 3] = y;
-            ry.neighbour[y % 3] = x;
-            rx.mergeable[x % 3] = ry.mergeable[y % 3] = m;
-            if (m && options.exact()) uf.Unite(x / 3, y / 3);
-          }
-        }
-        i = j;
-      }
-    }
+      rx.neighbour[x % 3] = y;
+      ry.neighbour[y % 3] = x;
+      const bool m = mergeable(x, y);
+      rx.mergeable[x % 3] = ry.mergeable[y % 3] = m;
+      if (m && options.exact()) uf.Unite(x / 3, y / 3);
+    };
+    scratch.pairs.clear();
+    if (n <= options.hashed_edge_records)
+      MatchEdgesHashed(set.records, scratch, link);
+    else
+      MatchEdgesSorted(set.records, out.positions.size(), scratch, link);
     // Regions.
-    constexpr std::uint32_t kNone = 0xFFFFFFFFu;
     std::vector<std::uint32_t> root;
     if (options.exact()) {
       for (std::uint32_t r = 0; r < n; ++r) uf.parent[r] = uf.Find(r);
@@ -517,7 +592,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
   for (const model::SubMesh& sm : asset.submeshes) indices += sm.index.indices.size();
   const unsigned threads =
       indices < kParallelIndices ? 1 : ThreadCount(options.threads, order.size());
-  std::vector<Scratch> scratch(threads);
+  std::vector<EdgeScratch> scratch(threads);
   ParallelFor(order.size(), threads,
               [&](std::size_t k, unsigned worker) { build(order[k], scratch[worker]); });
   return out;

@@ -25,6 +25,13 @@ struct RecordOptions {
   double angle_degrees = 0;
   double distance = 0;
   int threads = 0;  // submeshes built in parallel by this many threads; 0: one per core
+  // Submeshes of up to this many triangles match their edges in a hash table (32 bytes a
+  // triangle: up to 32 KB, a typical L1 data cache), bigger ones in lists sorted by position;
+  // the result is the same (a test compares). The table was measured 5-7% faster on 1,000
+  // triangles and slower on more despite fewer instructions (bogie, 6,700 triangles: 1.025x,
+  // models_TestLevel_b0.mesh, two submeshes of 1,300 and 1,500: 1.026x): the lists' accesses
+  // are mostly sequential, the table's random.
+  std::size_t hashed_edge_records = 1024;
   bool exact() const { return angle_degrees <= 0 && distance <= 0; }
 };
 
