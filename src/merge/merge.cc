@@ -166,14 +166,13 @@ void Optimizer::Prepare(RegionWork& w) {
     }
   }
   {
-    const TriangleRecord& t = set.records[seed];
-    Vec3 n = records::TriangleNormal(P[t.position[0]], P[t.position[1]], P[t.position[2]]);
-    w.axis = DominantAxis(n);
-    w.sign = Orient2D(Project(P[t.position[0]], w.axis), Project(P[t.position[1]], w.axis),
-                      Project(P[t.position[2]], w.axis));
+    const TriangleRecord& t = set.records[seed];  // (the records found its projection)
+    w.axis = t.axis;
+    w.sign = t.orientation;
     if (options_.exact()) {
       w.deviation = 0;
     } else {
+      Vec3 n = records::TriangleNormal(P[t.position[0]], P[t.position[1]], P[t.position[2]]);
       double len = std::sqrt(best);
       const Vec3& a = P[t.position[0]];
       for (std::uint32_t r : w.records)
@@ -203,8 +202,10 @@ void Optimizer::Prepare(RegionWork& w) {
   const bool folds = !options_.exact();
   for (std::uint32_t r : w.records) {
     const TriangleRecord& t = set.records[r];
-    if (folds && Orient2D(Project(P[t.position[0]], w.axis), Project(P[t.position[1]], w.axis),
-                          Project(P[t.position[2]], w.axis)) != w.sign)
+    if (folds && (t.axis == w.axis ? t.orientation
+                                   : Orient2D(Project(P[t.position[0]], w.axis),
+                                              Project(P[t.position[1]], w.axis),
+                                              Project(P[t.position[2]], w.axis))) != w.sign)
       return Fail(w, "a triangle is folded or degenerate in the region's projection");
     for (std::uint32_t k = 0; k < 3; ++k) {
       const std::uint32_t p = t.position[k], v = idx[3 * r + k];

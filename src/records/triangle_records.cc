@@ -448,7 +448,9 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
         Vec3 nrm = TriangleNormal(a, b, c);
         const int axis = DominantAxis(nrm);
         rec.axis = static_cast<std::uint8_t>(axis);
-        valid = merge::Orient2D(Project(a, axis), Project(b, axis), Project(c, axis)) != 0;
+        rec.orientation = static_cast<std::int8_t>(
+            merge::Orient2D(Project(a, axis), Project(b, axis), Project(c, axis)));
+        valid = rec.orientation != 0;
         valid = valid && g.SkinOf(v[0]) == g.SkinOf(v[1]) && g.SkinOf(v[0]) == g.SkinOf(v[2]);
       }
       rec.eligible = valid;
@@ -481,10 +483,16 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
         double cosang = (nx[0] * ny[0] + nx[1] * ny[1] + nx[2] * ny[2]) / (lx * ly);
         if (!(cosang >= cos_limit - 1e-15)) return false;
       }
-      // Same facing: c and d on opposite sides of P->Q in the plane.
-      return merge::Orient2D(Project(p, axis), Project(q, axis), Project(c, axis)) *
-                 merge::Orient2D(Project(p, axis), Project(q, axis), Project(d, axis)) <
-             0;
+      // Same facing: c and d on opposite sides of P->Q in the plane. In a record's own
+      // projection the sides are its orientation: (p, q, c) is x's corners rotated, (q, p, d)
+      // y's.
+      const int side_c =
+          axis == rx.axis ? rx.orientation
+                          : merge::Orient2D(Project(p, axis), Project(q, axis), Project(c, axis));
+      const int side_d =
+          axis == ry.axis ? -ry.orientation
+                          : merge::Orient2D(Project(p, axis), Project(q, axis), Project(d, axis));
+      return side_c * side_d < 0;
     };
     // Edge matching: neighbours are pairs of edges, the only two between their ends, in
     // opposite directions (they start at different ends), of two records. Exact mode:

@@ -87,6 +87,9 @@ struct TriangleRecord {
   std::int32_t region = -1;                 // -1: JL_group1; else the JL_group2 region id
   bool eligible = false;                    // non-degenerate, no moving corner
   std::uint8_t axis = 2;  // eligible: DominantAxis of its normal (its projection is not degenerate)
+  // Eligible: the sign of Orient2D of its corners projected along `axis` (+1 or -1), that of
+  // any rotation of them too.
+  std::int8_t orientation = 0;
   // Neighbour across edge e as record * 3 + its edge (fits: a submesh has at most 2^32 - 1
   // indices), or kNoNeighbour (open, non-manifold, or inconsistently oriented).
   static constexpr std::uint32_t kNoNeighbour = 0xFFFFFFFFu;
