@@ -63,19 +63,12 @@ class IdTable {
   std::size_t mask_ = 0;
 };
 
-// The bits of d, with -0 as +0: positions weld by value.
-std::uint64_t Bits(double d) {
-  const std::uint64_t b = std::bit_cast<std::uint64_t>(d);
-  return b << 1 == 0 ? 0 : b;
-}
-
-// The bits of a float such that two floats have the same ones exactly when their doubles
-// have the same Bits: -0 as +0, and a NaN with its quiet bit set (as the conversion to
-// double sets it).
-std::uint32_t CanonicalFloatBits(std::uint32_t b) {
-  const bool nan = (b & 0x7FFFFFFFu) > 0x7F800000u;
-  b |= static_cast<std::uint32_t>(nan) << 22;
-  return b << 1 == 0 ? 0 : b;
+// Positions weld by value: x + 0 is x but for -0, which becomes +0, and a signalling NaN,
+// which becomes quiet (as the conversion of a float to double makes it); then equal values
+// have equal bits, and so do NaNs that the conversion to double makes equal.
+template <class T>
+T Canonical(T x) {
+  return x + T{0};
 }
 
 // Which corners of `target` move in a pose or a morph keyframe.
@@ -137,17 +130,17 @@ struct UnionFind {
 
 // Scratch of the edge matching, reused from submesh to submesh.
 struct EdgeScratch {
-  std::vector<std::uint32_t> table, local, seen, corner, start, pairs;  // (pairs: hashed)
+  std::vector<std::uint32_t> table, partner, pairs;  // hashed
+  std::vector<std::uint64_t> keys;
+  std::vector<std::uint32_t> local, seen, corner, start;  // sorted
   std::vector<std::uint64_t> edges;
 };
 
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
-constexpr std::uint32_t kNoNeighbour = TriangleRecord::kNoNeighbour;
 
 // The two edge matchings below give the same result: they call link(x, y) once for every
 // pair of record edges x < y (as record * 3 + edge) that are the only two eligible records'
-// edges between their two welded ends, in some order, and leave every other neighbour field
-// as they found it (none). (The hashed one has set x's and y's to each other before.)
+// edges between their two welded ends, in some order.
 
 // In a hash table keyed by the two ends, each slot holding the first edge with its key; a
 // record's neighbour field pairs it with the second. Fewer passes than the lists and fewer
@@ -160,47 +153,43 @@ void MatchEdgesHashed(std::vector<TriangleRecord>& records, EdgeScratch& s, Link
   const int bits = static_cast<int>(std::bit_width(std::max<std::size_t>(16, 8 * n) - 1));
   s.table.assign(std::size_t{1} << bits, kNone);
   const std::size_t mask = s.table.size() - 1;
+  // Per record edge: its key (lower end, upper end) and, for the first on a key, the second
+  // (itself once a third came).
+  s.keys.resize(3 * n);
+  s.partner.assign(3 * n, kNone);
   auto key_of = [](std::uint32_t a, std::uint32_t b) {  // (min, max) without a branch
     const std::uint32_t swap = (a ^ b) & (0u - static_cast<std::uint32_t>(b < a));
     return std::uint64_t{a ^ swap} << 32 | (b ^ swap);
   };
-  auto ends = [&](std::uint32_t x) {
-    const TriangleRecord& rec = records[x / 3];
-    return key_of(rec.position[x % 3], rec.position[(x % 3 + 1) % 3]);
-  };
   for (std::uint32_t r = 0; r < n; ++r) {
-    TriangleRecord& rec = records[r];
+    const TriangleRecord& rec = records[r];
     if (!rec.eligible) continue;
+    const std::array<std::uint32_t, 3>& q = rec.position;
+    const std::uint64_t keys[3] = {key_of(q[0], q[1]), key_of(q[1], q[2]), key_of(q[2], q[0])};
     for (std::uint32_t e = 0; e < 3; ++e) {
-      const std::uint64_t key = key_of(rec.position[e], rec.position[(e + 1) % 3]);
+      const std::uint64_t key = keys[e];
       const std::uint32_t x = 3 * r + e;
+      s.keys[x] = key;
       for (std::size_t i = (key * 0x9E3779B97F4A7C15ull) >> (64 - bits);; i = (i + 1) & mask) {
         const std::uint32_t first = s.table[i];
         if (first == kNone) {
           s.table[i] = x;
           break;
         }
-        if (ends(first) != key) continue;
-        std::uint32_t& partner = records[first / 3].neighbour[first % 3];
-        if (partner == kNoNeighbour) {  // (until the end: the first's partner, and back)
+        if (s.keys[first] != key) continue;
+        std::uint32_t& partner = s.partner[first];
+        if (partner == kNone) {
           partner = x;
-          rec.neighbour[e] = first;
           s.pairs.push_back(first);
-        } else if (partner != first) {  // a third edge: the first is marked as its own
-          records[partner / 3].neighbour[partner % 3] = kNoNeighbour;
-          partner = first;
+        } else {
+          partner = first;  // a third edge: none of them has a neighbour
         }
         break;
       }
     }
   }
-  for (const std::uint32_t x : s.pairs) {
-    std::uint32_t& y = records[x / 3].neighbour[x % 3];
-    if (y == x)
-      y = kNoNeighbour;
-    else
-      link(x, y);
-  }
+  for (const std::uint32_t x : s.pairs)
+    if (s.partner[x] != x) link(x, s.partner[x]);
 }
 
 // Each record edge listed under its lower end (a counting sort), then within each list the
@@ -366,26 +355,27 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     double lo[3] = {out.lo[0], out.lo[1], out.lo[2]}, hi[3] = {out.hi[0], out.hi[1], out.hi[2]},
            radius2 = out.radius2;
     for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
-      std::array<double, 3> p;
-      std::uint64_t hash;  // (the table mixes it)
+      std::array<double, 3> p;  // canonical: equal values, equal bits
+      std::uint64_t hash;       // (the table mixes it)
       if (pos->type == model::kFloat3) {
         float f[3];
-        std::uint32_t u[3];
         std::memcpy(f, pc.at(v), sizeof f);
-        std::memcpy(u, pc.at(v), sizeof u);
+        std::uint32_t u[3];  // (the float bits: without the conversion on the hash's path)
+        for (int k = 0; k < 3; ++k) {
+          f[k] = Canonical(f[k]);
+          u[k] = std::bit_cast<std::uint32_t>(f[k]);
+        }
         p = {f[0], f[1], f[2]};
-        // From the float bits, without the conversion on the hash's path.
-        for (std::uint32_t& b : u) b = CanonicalFloatBits(b);
         hash = (std::uint64_t{u[0]} << 32 | u[1]) ^ (std::uint64_t{u[2]} * 0x9E3779B97F4A7C15ull);
       } else {
         const std::array<double, 4> d = model::DecodeElement(pos->type, pc.at(v));
-        p = {d[0], d[1], d[2]};
-        hash = Bits(p[0]) ^ std::rotl(Bits(p[1]), 21) ^ std::rotl(Bits(p[2]), 42);
+        p = {Canonical(d[0]), Canonical(d[1]), Canonical(d[2])};
+        auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+        hash = bits(p[0]) ^ std::rotl(bits(p[1]), 21) ^ std::rotl(bits(p[2]), 42);
       }
       const std::uint32_t id = welded.FindOrInsert(
           hash, static_cast<std::uint32_t>(out.positions.size()), [&](std::uint32_t other) {
-            const Vec3& q = out.positions[other];
-            return Bits(q[0]) == Bits(p[0]) && Bits(q[1]) == Bits(p[1]) && Bits(q[2]) == Bits(p[2]);
+            return std::memcmp(&out.positions[other], &p, sizeof p) == 0;
           });
       if (id == out.positions.size()) {
         out.positions.push_back({p[0], p[1], p[2]});
@@ -501,10 +491,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     UnionFind uf(options.exact() ? n : 0);
     auto link = [&](std::uint32_t x, std::uint32_t y) __attribute__((always_inline)) {
       TriangleRecord &rx = set.records[x / 3], &ry = set.records[y / 3];
-      if (x / 3 == y / 3 || rx.position[x % 3] == ry.position[y % 3]) {
-        rx.neighbour[x % 3] = ry.neighbour[y % 3] = kNoNeighbour;
-        return;
-      }
+      if (x / 3 == y / 3 || rx.position[x % 3] == ry.position[y % 3]) return;
       rx.neighbour[x % 3] = y;
       ry.neighbour[y % 3] = x;
       const bool m = mergeable(x, y);

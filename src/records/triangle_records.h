@@ -125,7 +125,8 @@ struct TriangleRecordSet {
 };
 
 struct AssetRecords {
-  std::vector<std::array<double, 3>> positions;  // welded positions
+  // Welded positions, canonical (-0 stored as +0, NaNs quiet): equal positions, equal bits.
+  std::vector<std::array<double, 3>> positions;
   // Their bounding box and largest squared distance from the origin (lo > hi: none).
   std::array<double, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
   double radius2 = 0;
