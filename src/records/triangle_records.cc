@@ -142,21 +142,26 @@ constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 // pair of record edges x < y (as record * 3 + edge) that are the only two eligible records'
 // edges between their two welded ends, in some order.
 
-// In a hash table keyed by the two ends, each slot holding the first edge with its key; a
-// record's neighbour field pairs it with the second. Fewer passes than the lists and fewer
-// mispredicted branches: faster while the table is small (see RecordOptions).
+// In a hash table keyed by the two ends, each slot holding the first edge with its key,
+// which is paired with the second. Fewer passes than the lists and fewer mispredicted
+// branches: faster while the table is small (see RecordOptions).
 template <class Link>
 void MatchEdgesHashed(std::vector<TriangleRecord>& records, EdgeScratch& s, Link link) {
   const std::size_t n = records.size();
   // Sparse: at most 3n distinct edges (unconnected triangles), so the load stays below 3/8,
   // and a closed surface's 1.5n below 3/16 (measured: 4n slots 5% slower on 1,000 triangles).
   const int bits = static_cast<int>(std::bit_width(std::max<std::size_t>(16, 8 * n) - 1));
-  s.table.assign(std::size_t{1} << bits, kNone);
+  s.table.assign(std::size_t{1} << bits, 0);
   const std::size_t mask = s.table.size() - 1;
-  // Per record edge: its key (lower end, upper end) and, for the first on a key, the second
-  // (itself once a third came).
-  s.keys.resize(3 * n);
-  s.partner.assign(3 * n, kNone);
+  // Edges are numbered from 1 here (0: none). Per edge: its key (lower end, upper end) and,
+  // for the first on a key, the second (itself once a third came). Whether an edge is the
+  // first or the second on its key is a coin toss for a branch predictor, so neither
+  // decision branches: none's key is set to the one sought (a probe stops at an empty slot
+  // or the key's), and none's partner is scratch.
+  s.keys.resize(3 * n + 1);
+  s.partner.assign(3 * n + 1, 0);
+  s.pairs.resize(3 * n / 2 + 1);
+  std::size_t pairs = 0;
   auto key_of = [](std::uint32_t a, std::uint32_t b) {  // (min, max) without a branch
     const std::uint32_t swap = (a ^ b) & (0u - static_cast<std::uint32_t>(b < a));
     return std::uint64_t{a ^ swap} << 32 | (b ^ swap);
@@ -168,28 +173,22 @@ void MatchEdgesHashed(std::vector<TriangleRecord>& records, EdgeScratch& s, Link
     const std::uint64_t keys[3] = {key_of(q[0], q[1]), key_of(q[1], q[2]), key_of(q[2], q[0])};
     for (std::uint32_t e = 0; e < 3; ++e) {
       const std::uint64_t key = keys[e];
-      const std::uint32_t x = 3 * r + e;
-      s.keys[x] = key;
-      for (std::size_t i = (key * 0x9E3779B97F4A7C15ull) >> (64 - bits);; i = (i + 1) & mask) {
-        const std::uint32_t first = s.table[i];
-        if (first == kNone) {
-          s.table[i] = x;
-          break;
-        }
-        if (s.keys[first] != key) continue;
-        std::uint32_t& partner = s.partner[first];
-        if (partner == kNone) {
-          partner = x;
-          s.pairs.push_back(first);
-        } else {
-          partner = first;  // a third edge: none of them has a neighbour
-        }
-        break;
-      }
+      const std::uint32_t x = 3 * r + e + 1;
+      s.keys[x] = s.keys[0] = key;
+      std::size_t i = (key * 0x9E3779B97F4A7C15ull) >> (64 - bits);
+      while (s.keys[s.table[i]] != key) i = (i + 1) & mask;
+      const std::uint32_t first = s.table[i];  // 0: x is the first
+      s.table[i] = first != 0 ? first : x;
+      const std::uint32_t old = s.partner[first];
+      s.partner[first] = old == 0 ? x : first;
+      s.pairs[pairs] = first - 1;
+      pairs += (first != 0) & (old == 0);
     }
   }
-  for (const std::uint32_t x : s.pairs)
-    if (s.partner[x] != x) link(x, s.partner[x]);
+  for (std::size_t k = 0; k < pairs; ++k) {
+    const std::uint32_t x = s.pairs[k] + 1, y = s.partner[x];
+    if (y != x) link(x - 1, y - 1);
+  }
 }
 
 // Each record edge listed under its lower end (a counting sort), then within each list the
@@ -438,8 +437,17 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
         Vec3 nrm = TriangleNormal(a, b, c);
         const int axis = DominantAxis(nrm);
         rec.axis = static_cast<std::uint8_t>(axis);
+        // Orient2D of the projection is the normal's component along the axis: the same
+        // determinant, evaluated the same way, so Orient2D's filter certifies its sign.
+        static constexpr int kOthers[3][2] = {{1, 2}, {2, 0}, {0, 1}};
+        const int i = kOthers[axis][0], j = kOthers[axis][1];
+        const double left = (b[i] - a[i]) * (c[j] - a[j]), right = (b[j] - a[j]) * (c[i] - a[i]);
+        const double det = left - right;
         rec.orientation = static_cast<std::int8_t>(
-            merge::Orient2D(Project(a, axis), Project(b, axis), Project(c, axis)));
+            std::fabs(det) > merge::kOrient2DBound * (std::fabs(left) + std::fabs(right)) &&
+                    std::fabs(det) > merge::kOrientTiny
+                ? (det > 0 ? 1 : -1)
+                : merge::Orient2D(Project(a, axis), Project(b, axis), Project(c, axis)));
         valid = rec.orientation != 0;
         valid = valid && g.SkinOf(v[0]) == g.SkinOf(v[1]) && g.SkinOf(v[0]) == g.SkinOf(v[2]);
       }
@@ -449,17 +457,18 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     // continuous (the same attributes and skin at both ends: x's corner e sits where y's
     // f+1; a record's corners share one skin), one 3DS smoothing mask (a
     // region keeps one), the same plane and the same facing.
-    auto mergeable = [&](std::uint32_t x, std::uint32_t y) {
-      const std::uint32_t r = x / 3, e = x % 3, f = y % 3;
-      if (!g.SameAttributes(idx[x], idx[y - f + (f + 1) % 3]) ||
-          !g.SameAttributes(idx[3 * r + (e + 1) % 3], idx[y]) ||
-          (!sm.smoothing_groups.empty() && sm.smoothing_groups[r] != sm.smoothing_groups[y / 3]))
+    // (x is edge e of record r, y edge f of record t.)
+    static constexpr std::uint32_t kNext[3] = {1, 2, 0}, kLast[3] = {2, 0, 1};
+    auto mergeable = [&](std::uint32_t r, std::uint32_t e, std::uint32_t t, std::uint32_t f) {
+      if (!g.SameAttributes(idx[3 * r + e], idx[3 * t + kNext[f]]) ||
+          !g.SameAttributes(idx[3 * r + kNext[e]], idx[3 * t + f]) ||
+          (!sm.smoothing_groups.empty() && sm.smoothing_groups[r] != sm.smoothing_groups[t]))
         return false;
-      const TriangleRecord &rx = set.records[r], &ry = set.records[y / 3];
+      const TriangleRecord &rx = set.records[r], &ry = set.records[t];
       const Vec3& p = out.positions[rx.position[e]];
-      const Vec3& q = out.positions[rx.position[(e + 1) % 3]];
-      const Vec3& c = out.positions[rx.position[(e + 2) % 3]];
-      const Vec3& d = out.positions[ry.position[(f + 2) % 3]];
+      const Vec3& q = out.positions[rx.position[kNext[e]]];
+      const Vec3& c = out.positions[rx.position[kLast[e]]];
+      const Vec3& d = out.positions[ry.position[kLast[f]]];
       // A projection in which x is not degenerate: exactly coplanar, y is not either.
       int axis = rx.axis;
       if (options.exact()) {
@@ -490,15 +499,15 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     // is its lowest record whatever the order).
     UnionFind uf(options.exact() ? n : 0);
     auto link = [&](std::uint32_t x, std::uint32_t y) __attribute__((always_inline)) {
-      TriangleRecord &rx = set.records[x / 3], &ry = set.records[y / 3];
-      if (x / 3 == y / 3 || rx.position[x % 3] == ry.position[y % 3]) return;
-      rx.neighbour[x % 3] = y;
-      ry.neighbour[y % 3] = x;
-      const bool m = mergeable(x, y);
-      rx.mergeable[x % 3] = ry.mergeable[y % 3] = m;
-      if (m && options.exact()) uf.Unite(x / 3, y / 3);
+      const std::uint32_t r = x / 3, e = x - 3 * r, t = y / 3, f = y - 3 * t;
+      TriangleRecord &rx = set.records[r], &ry = set.records[t];
+      if (r == t || rx.position[e] == ry.position[f]) return;
+      rx.neighbour[e] = y;
+      ry.neighbour[f] = x;
+      const bool m = mergeable(r, e, t, f);
+      rx.mergeable[e] = ry.mergeable[f] = m;
+      if (m && options.exact()) uf.Unite(r, t);
     };
-    scratch.pairs.clear();
     if (n <= options.hashed_edge_records)
       MatchEdgesHashed(set.records, scratch, link);
     else
