@@ -180,7 +180,8 @@ void MatchEdgesHashed(std::vector<TriangleRecord>& records, EdgeScratch& s, Link
       const std::uint32_t first = s.table[i];  // 0: x is the first
       s.table[i] = first != 0 ? first : x;
       const std::uint32_t old = s.partner[first];
-      s.partner[first] = old == 0 ? x : first;
+      const std::uint32_t second = 0u - static_cast<std::uint32_t>(old == 0);  // (a mask)
+      s.partner[first] = first ^ ((x ^ first) & second);
       s.pairs[pairs] = first - 1;
       pairs += (first != 0) & (old == 0);
     }
