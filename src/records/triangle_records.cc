@@ -65,7 +65,8 @@ class IdTable {
 
 // Positions weld by value: x + 0 is x but for -0, which becomes +0, and a signalling NaN,
 // which becomes quiet (as the conversion of a float to double makes it); then equal values
-// have equal bits, and so do NaNs that the conversion to double makes equal.
+// have equal bits, and so do NaNs that the conversion to double makes equal. (IEEE
+// arithmetic: not under -ffast-math, which would drop the addition.)
 template <class T>
 T Canonical(T x) {
   return x + T{0};
@@ -194,11 +195,10 @@ void MatchEdgesHashed(std::vector<TriangleRecord>& records, EdgeScratch& s, Link
 
 // Each record edge listed under its lower end (a counting sort), then within each list the
 // edges with the same other end (sorted). The lists follow the positions' order, usually the
-// surface's, so their accesses are mostly sequential where a hash table's are random. Positions get
-// dense ids local to the submesh
-// (`corner`, per record corner), so the lists cost the submesh's size, not the asset's;
-// unless the asset has no more positions than the submesh has corners (one submesh, say):
-// then the positions themselves serve.
+// surface's, so their accesses are mostly sequential where a hash table's are random.
+// Positions get dense ids local to the submesh (`corner`, per record corner), so the lists
+// cost the submesh's size, not the asset's; unless the asset has no more positions than the
+// submesh has corners (one submesh, say): then the positions themselves serve.
 template <class Link>
 void MatchEdgesSorted(std::vector<TriangleRecord>& records, std::size_t positions, EdgeScratch& s,
                       Link link) {
@@ -454,11 +454,10 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       }
       rec.eligible = valid;
     }
-    // The merge conditions of neighbours x (of the lower record) and y: attributes
-    // continuous (the same attributes and skin at both ends: x's corner e sits where y's
-    // f+1; a record's corners share one skin), one 3DS smoothing mask (a
+    // The merge conditions of neighbours x, edge e of record r (the lower), and y, edge f of
+    // record t: attributes continuous (the same attributes and skin at both ends: x's corner
+    // e sits where y's f+1; a record's corners share one skin), one 3DS smoothing mask (a
     // region keeps one), the same plane and the same facing.
-    // (x is edge e of record r, y edge f of record t.)
     static constexpr std::uint32_t kNext[3] = {1, 2, 0}, kLast[3] = {2, 0, 1};
     auto mergeable = [&](std::uint32_t r, std::uint32_t e, std::uint32_t t, std::uint32_t f) {
       if (!g.SameAttributes(idx[3 * r + e], idx[3 * t + kNext[f]]) ||
