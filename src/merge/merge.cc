@@ -778,6 +778,7 @@ void Optimizer::Compact() {
     }
     std::vector<std::uint32_t> remap(vd->vertex_count);
     std::uint32_t kept = 0;
+    gone.reserve(gone.size() + vd->vertex_count);  // (reserved pages are not touched)
     const std::vector<std::uint32_t>& position = rec_.geometries[t].position;
     for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
       if (may_go[v] && !used_after[v]) {

@@ -396,6 +396,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
   }
 
   const double cos_limit = std::cos(options.angle_degrees * std::numbers::pi / 180.0);
+  const bool exact = options.exact();
   // Per submesh, independently (in parallel for big meshes): records, neighbours, regions.
   out.submeshes.resize(asset.submeshes.size());
   auto build = [&](std::uint32_t s, EdgeScratch& scratch) {
@@ -471,7 +472,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       const Vec3& d = out.positions[ry.position[kLast[f]]];
       // A projection in which x is not degenerate: exactly coplanar, y is not either.
       int axis = rx.axis;
-      if (options.exact()) {
+      if (exact) {
         if (merge::Orient3D(p, q, c, d) != 0) return false;
       } else {
         Vec3 nx = TriangleNormal(p, q, c);
@@ -497,7 +498,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     // opposite directions (they start at different ends), of two records. Exact mode:
     // regions are the classes of mergeable pairs, united as they are found (a class's root
     // is its lowest record whatever the order).
-    UnionFind uf(options.exact() ? n : 0);
+    UnionFind uf(exact ? n : 0);
     auto link = [&](std::uint32_t x, std::uint32_t y) __attribute__((always_inline)) {
       const std::uint32_t r = x / 3, e = x - 3 * r, t = y / 3, f = y - 3 * t;
       TriangleRecord &rx = set.records[r], &ry = set.records[t];
@@ -506,7 +507,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       ry.neighbour[f] = x;
       const bool m = mergeable(r, e, t, f);
       rx.mergeable[e] = ry.mergeable[f] = m;
-      if (m && options.exact()) uf.Unite(r, t);
+      if (m && exact) uf.Unite(r, t);
     };
     if (n <= options.hashed_edge_records)
       MatchEdgesHashed(set.records, scratch, link);
@@ -514,7 +515,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       MatchEdgesSorted(set.records, out.positions.size(), scratch, link);
     // Regions.
     std::vector<std::uint32_t> root;
-    if (options.exact()) {
+    if (exact) {
       for (std::uint32_t r = 0; r < n; ++r) uf.parent[r] = uf.Find(r);
       root = std::move(uf.parent);
     } else {
@@ -579,7 +580,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
     set.regions.Assign(set.records, regions);
     // In tolerance mode a neighbour may be mergeable yet in another region: not an interior
     // edge then. (In exact mode mergeable neighbours are united.)
-    if (!options.exact())
+    if (!exact)
       for (TriangleRecord& rec : set.records)
         for (std::uint32_t e = 0; e < 3; ++e)
           if (rec.mergeable[e] && set.records[rec.neighbour[e] / 3].region != rec.region)
