@@ -133,9 +133,16 @@ struct UnionFind {
 struct EdgeScratch {
   std::vector<std::uint32_t> table, partner, pairs;  // hashed
   std::vector<std::uint64_t> keys;
-  std::vector<std::uint32_t> local, seen, corner, start;  // sorted
+  std::vector<std::uint32_t> local, seen, corner, start;  // sorted (local: all kNone between)
   std::vector<std::uint64_t> edges;
+  std::size_t Bytes() const {
+    return 4 * (table.capacity() + partner.capacity() + pairs.capacity() + local.capacity() +
+                seen.capacity() + corner.capacity() + start.capacity()) +
+           8 * (keys.capacity() + edges.capacity());
+  }
 };
+// The calling thread keeps its scratch for the next call while it is at most this big.
+constexpr std::size_t kKeptScratchBytes = std::size_t{1} << 18;
 
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
@@ -212,7 +219,7 @@ void MatchEdgesSorted(std::vector<TriangleRecord>& records, std::size_t position
       if (records[r].eligible)
         for (std::uint32_t k = 0; k < 3; ++k) corner[3 * r + k] = records[r].position[k];
   } else {
-    if (s.local.empty()) s.local.assign(positions, kNone);
+    if (s.local.size() < positions) s.local.assign(positions, kNone);
     for (std::uint32_t r = 0; r < n; ++r)
       if (records[r].eligible)
         for (std::uint32_t k = 0; k < 3; ++k) {
@@ -597,9 +604,17 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
   for (const model::SubMesh& sm : asset.submeshes) indices += sm.index.indices.size();
   const unsigned threads =
       indices < kParallelIndices ? 1 : ThreadCount(options.threads, order.size());
-  std::vector<EdgeScratch> scratch(threads);
-  ParallelFor(order.size(), threads,
-              [&](std::size_t k, unsigned worker) { build(order[k], scratch[worker]); });
+  thread_local EdgeScratch kept;  // the calling thread's, from call to call while small
+  std::vector<EdgeScratch> scratch(threads - 1);
+  try {
+    ParallelFor(order.size(), threads, [&](std::size_t k, unsigned worker) {
+      build(order[k], worker == 0 ? kept : scratch[worker - 1]);
+    });
+  } catch (...) {
+    kept = EdgeScratch{};  // (`local` may be left marked)
+    throw;
+  }
+  if (kept.Bytes() > kKeptScratchBytes) kept = EdgeScratch{};
   return out;
 }
 

@@ -13,7 +13,7 @@ trap 'rm -rf "$work"' EXIT
 build/samples/make_samples "$work" >/dev/null
 meshes=("$work/pyramid.mesh" "$work/horseshoe.mesh" "$work/bogie.mesh"
         ../shared/corpus/ogre/models_tudorhouse.mesh ../shared/corpus/ogre/models_sibenik.mesh)
-build/tools/bench/optimize_compare --obj "$work" "${meshes[@]}"
+build/tools/bench/optimize_compare --obj "$work" --runs 31 "${meshes[@]}"
 # Whole process: `meshpress optimize IN OUT` (read, optimize, write), hyperfine's median of 15
 # runs after 2 warm-ups, and the peak RSS of one run.
 if command -v hyperfine >/dev/null && command -v jq >/dev/null; then
