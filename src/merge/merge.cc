@@ -67,10 +67,46 @@ struct RegionWork {
   std::vector<std::array<std::uint32_t, 3>> result;  // vertex indices
 };
 
+// The optimizer's per-position tables and per-region pools: the calling thread keeps them
+// from call to call while they are small (a dozen allocations fewer per call), like the
+// records' scratch.
+struct Tables {
+  std::vector<std::uint32_t> incident_total, incident_active, positions, vertices, stamp_of,
+      slot_of;
+  std::vector<std::uint8_t> blocked, removable, pinned;
+  std::vector<BoundaryInfo> info;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary, distinct;
+  std::vector<std::uint64_t> keys;
+  std::vector<double> values;
+  std::vector<std::array<double, 3>> barycentric;
+};
+constexpr std::size_t kKeptTableBytes = std::size_t{1} << 18;
+
 class Optimizer {
  public:
   Optimizer(model::Asset& asset, const MergeOptions& options, Diagnostics& diag)
-      : asset_(asset), options_(options), diag_(diag) {}
+      : asset_(asset), options_(options), diag_(diag) {
+    SwapTables(KeptTables());
+    positions_.clear();
+    vertices_.clear();
+    info_.clear();
+    boundary_.clear();
+    distinct_.clear();
+    keys_.clear();
+    barycentric_.clear();
+  }
+  ~Optimizer() {
+    const std::size_t bytes =
+        4 * (incident_total_.capacity() + incident_active_.capacity() + positions_.capacity() +
+             vertices_.capacity() + stamp_of_.capacity() + slot_of_.capacity()) +
+        blocked_.capacity() + removable_.capacity() + pinned_.capacity() +
+        sizeof(BoundaryInfo) * info_.capacity() +
+        8 * (boundary_.capacity() + distinct_.capacity() + keys_.capacity() + values_.capacity()) +
+        24 * barycentric_.capacity();
+    if (bytes <= kKeptTableBytes) SwapTables(KeptTables());
+  }
+  Optimizer(const Optimizer&) = delete;
+  Optimizer& operator=(const Optimizer&) = delete;
 
   Result<MergeReport> Run();
 
@@ -95,6 +131,27 @@ class Optimizer {
     std::vector<std::uint64_t> want, got, directed;
     TriangulationResult tri;
   };
+  static Tables& KeptTables() {
+    thread_local Tables tables;
+    return tables;
+  }
+  void SwapTables(Tables& t) {
+    incident_total_.swap(t.incident_total);
+    incident_active_.swap(t.incident_active);
+    positions_.swap(t.positions);
+    vertices_.swap(t.vertices);
+    stamp_of_.swap(t.stamp_of);
+    slot_of_.swap(t.slot_of);
+    blocked_.swap(t.blocked);
+    removable_.swap(t.removable);
+    pinned_.swap(t.pinned);
+    info_.swap(t.info);
+    boundary_.swap(t.boundary);
+    distinct_.swap(t.distinct);
+    keys_.swap(t.keys);
+    values_.swap(t.values);
+    barycentric_.swap(t.barycentric);
+  }
   static TriangulateScratch& ThreadScratch() {
     thread_local TriangulateScratch scratch;
     return scratch;
