@@ -16,6 +16,8 @@
 #include <cstring>
 #include <limits>
 #include <span>
+#include <string>
+#include <string_view>
 #include <unordered_set>
 
 #include "base/json.h"
@@ -113,7 +115,9 @@ class Optimizer {
  private:
   void Prepare(RegionWork& w);
   // Empty when every attribute is affine over the plane; else the name of one that is not.
-  std::string CheckAffine(RegionWork& w);
+  // The first attribute that is not an affine function of position over the region's plane
+  // (empty: none).
+  std::string_view CheckAffine(RegionWork& w);
   // A region of two triangles that cannot lose a vertex: pins its corners (they stay, as
   // every region's boundary corners do) and returns true; it needs no further work.
   bool PinIfMinimalPair(const TriangleRecordSet& set, std::span<const std::uint32_t> region);
@@ -328,12 +332,15 @@ void Optimizer::Prepare(RegionWork& w) {
         candidate || (info_[i].in_count == 0 && info_[i].out_count == 0) || info_[i].through;
   }
   if (!candidate) return;
-  std::string attribute = CheckAffine(w);
-  if (!attribute.empty())
-    return Fail(w, attribute + " is not an affine function of position over the plane");
+  if (const std::string_view attribute = CheckAffine(w); !attribute.empty()) {
+    constexpr std::string_view kNotAffine = " is not an affine function of position over the plane";
+    std::string reason;
+    reason.reserve(attribute.size() + kNotAffine.size());
+    return Fail(w, reason.append(attribute).append(kNotAffine));
+  }
 }
 
-std::string Optimizer::CheckAffine(RegionWork& w) {
+std::string_view Optimizer::CheckAffine(RegionWork& w) {
   const TriangleRecordSet& set = rec_.submeshes[w.submesh];
   const model::VertexData* vd = asset_.TargetGeometry(set.target);
   const model::VertexElement* pos = vd->FindElement(model::kPosition);
@@ -416,13 +423,12 @@ std::string Optimizer::CheckAffine(RegionWork& w) {
       for (int k = 0; k < comps; ++k) {
         double f = values[i * comps + k];
         if (constant) {
-          if (std::memcmp(&f, &fa[k], sizeof f) != 0)
-            return std::string(model::SemanticName(e.semantic));
+          if (std::memcmp(&f, &fa[k], sizeof f) != 0) return model::SemanticName(e.semantic);
           continue;
         }
         double pred = la * fa[k] + lb * fb[k] + lc * fc[k];
         if (!(std::fabs(pred - f) <= tol)) {
-          return std::string(model::SemanticName(e.semantic));
+          return model::SemanticName(e.semantic);
         }
       }
     }
@@ -682,11 +688,12 @@ Result<MergeReport> Optimizer::Run() {
   }
   // Report.
   std::uint64_t in_regions = 0, lb = 0;
-  for (const RegionWork& w : work_) {
+  for (RegionWork& w : work_) {
     in_regions += w.records.size();
     if (w.failed) {
-      report_.regions_skipped.push_back(
-          {w.submesh, w.region, static_cast<std::uint32_t>(w.records.size()), w.reason});
+      report_.regions_skipped.push_back({w.submesh, w.region,
+                                         static_cast<std::uint32_t>(w.records.size()),
+                                         std::move(w.reason)});  // (not read again)
       lb += w.lower_bound ? w.lower_bound : w.records.size();
     } else if (w.has_result) {
       ++report_.regions_merged;
