@@ -87,16 +87,7 @@ constexpr std::size_t kKeptTableBytes = std::size_t{1} << 18;
 class Optimizer {
  public:
   Optimizer(model::Asset& asset, const MergeOptions& options, Diagnostics& diag)
-      : asset_(asset), options_(options), diag_(diag) {
-    SwapTables(KeptTables());
-    positions_.clear();
-    vertices_.clear();
-    info_.clear();
-    boundary_.clear();
-    distinct_.clear();
-    keys_.clear();
-    barycentric_.clear();
-  }
+      : asset_(asset), options_(options), diag_(diag) {}
   ~Optimizer() {
     const std::size_t bytes =
         4 * (incident_total_.capacity() + incident_active_.capacity() + positions_.capacity() +
@@ -138,6 +129,16 @@ class Optimizer {
   static Tables& KeptTables() {
     thread_local Tables tables;
     return tables;
+  }
+  void TakeTables() {
+    SwapTables(KeptTables());
+    positions_.clear();
+    vertices_.clear();
+    info_.clear();
+    boundary_.clear();
+    distinct_.clear();
+    keys_.clear();
+    barycentric_.clear();
   }
   void SwapTables(Tables& t) {
     incident_total_.swap(t.incident_total);
@@ -597,6 +598,9 @@ Result<MergeReport> Optimizer::Run() {
   ro.distance = options_.distance;
   ro.threads = options_.threads;
   ASSIGN_OR_RETURN(rec_, records::BuildRecords(asset_, ro));
+  // (Taken here, not earlier: at the start, the thread's first use of its kept tables
+  // changed the heap's layout enough to raise the 10M-triangle sample's peak by 37 MB.)
+  TakeTables();
   const std::size_t np = rec_.positions.size();
   incident_total_.assign(np, 0);
   incident_active_.assign(np, 0);
