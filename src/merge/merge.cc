@@ -106,8 +106,6 @@ class Optimizer {
  private:
   void Prepare(RegionWork& w);
   // Empty when every attribute is affine over the plane; else the name of one that is not.
-  // The first attribute that is not an affine function of position over the region's plane
-  // (empty: none).
   std::string_view CheckAffine(RegionWork& w);
   // A region of two triangles that cannot lose a vertex: pins its corners (they stay, as
   // every region's boundary corners do) and returns true; it needs no further work.
