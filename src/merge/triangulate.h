@@ -25,9 +25,9 @@ inline int DominantAxis(const std::array<double, 3>& n) {
   const int yz = ay >= az ? 1 : 2;
   return ((ax >= ay) & (ax >= az)) ? 0 : yz;
 }
+inline constexpr int kOtherAxes[3][2] = {{1, 2}, {2, 0}, {0, 1}};  // by axis, cyclic
 inline Point2 Project(const std::array<double, 3>& p, int axis) {
-  static constexpr int kOthers[3][2] = {{1, 2}, {2, 0}, {0, 1}};
-  return {p[kOthers[axis][0]], p[kOthers[axis][1]]};
+  return {p[kOtherAxes[axis][0]], p[kOtherAxes[axis][1]]};
 }
 
 // CGAL's exact predicates (triangulate.cc).
@@ -54,13 +54,21 @@ inline constexpr double kOrient2DBound = (3.0 + 16.0 * kOrientEpsilon) * kOrient
 inline constexpr double kOrient3DBound = (7.0 + 56.0 * kOrientEpsilon) * kOrientEpsilon;
 inline constexpr double kOrientTiny = 1e-290;
 
-// Sign (-1, 0, +1) of the orientation of (a, b, c): +1 counter-clockwise. Exact for any
-// finite doubles.
-inline int Orient2D(const Point2& a, const Point2& b, const Point2& c) {
-  const double left = (a.x - c.x) * (b.y - c.y), right = (a.y - c.y) * (b.x - c.x);
+// Orient2D's filter: the sign (+1 or -1) of left - right when the bound certifies it, 0 when
+// it does not; left and right are the two products of a 2x2 orientation determinant of
+// rounded coordinate differences (relative to any one of the three points).
+inline int Orient2DFilter(double left, double right) {
   const double det = left - right;
   const double bound = kOrient2DBound * (std::fabs(left) + std::fabs(right));
   if (std::fabs(det) > bound && std::fabs(det) > kOrientTiny) return det > 0 ? 1 : -1;
+  return 0;
+}
+
+// Sign (-1, 0, +1) of the orientation of (a, b, c): +1 counter-clockwise. Exact for any
+// finite doubles.
+inline int Orient2D(const Point2& a, const Point2& b, const Point2& c) {
+  if (const int sign = Orient2DFilter((a.x - c.x) * (b.y - c.y), (a.y - c.y) * (b.x - c.x)))
+    return sign;
   // A line x or y = const (boundaries along the axes) here, without the call.
   if (((a.x == c.x) & (b.x == c.x)) | ((a.y == c.y) & (b.y == c.y))) return 0;
   return Orient2DUncertain(a, b, c);

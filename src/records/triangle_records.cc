@@ -446,17 +446,13 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
         Vec3 nrm = TriangleNormal(a, b, c);
         const int axis = DominantAxis(nrm);
         rec.axis = static_cast<std::uint8_t>(axis);
-        // Orient2D of the projection is the normal's component along the axis: the same
-        // determinant, evaluated the same way, so Orient2D's filter certifies its sign.
-        static constexpr int kOthers[3][2] = {{1, 2}, {2, 0}, {0, 1}};
-        const int i = kOthers[axis][0], j = kOthers[axis][1];
-        const double left = (b[i] - a[i]) * (c[j] - a[j]), right = (b[j] - a[j]) * (c[i] - a[i]);
-        const double det = left - right;
-        rec.orientation = static_cast<std::int8_t>(
-            std::fabs(det) > merge::kOrient2DBound * (std::fabs(left) + std::fabs(right)) &&
-                    std::fabs(det) > merge::kOrientTiny
-                ? (det > 0 ? 1 : -1)
-                : merge::Orient2D(Project(a, axis), Project(b, axis), Project(c, axis)));
+        // Orient2D of the projection, its filter first on the products the normal's
+        // component along the axis is made of (relative to a: shared with the normal's).
+        const int i = merge::kOtherAxes[axis][0], j = merge::kOtherAxes[axis][1];
+        int sign =
+            merge::Orient2DFilter((b[i] - a[i]) * (c[j] - a[j]), (b[j] - a[j]) * (c[i] - a[i]));
+        if (sign == 0) sign = merge::Orient2D(Project(a, axis), Project(b, axis), Project(c, axis));
+        rec.orientation = static_cast<std::int8_t>(sign);
         valid = rec.orientation != 0;
         valid = valid && g.SkinOf(v[0]) == g.SkinOf(v[1]) && g.SkinOf(v[0]) == g.SkinOf(v[2]);
       }
