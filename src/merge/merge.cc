@@ -81,6 +81,11 @@ struct Tables {
   std::vector<std::uint64_t> keys;
   std::vector<double> values;
   std::vector<std::array<double, 3>> barycentric;
+  std::size_t Bytes() const {
+    return CapacityBytes(incident_total, incident_active, positions, vertices, stamp_of, slot_of,
+                         blocked, removable, pinned, info, boundary, distinct, keys, values,
+                         barycentric);
+  }
 };
 constexpr std::size_t kKeptTableBytes = std::size_t{1} << 18;
 
@@ -89,14 +94,9 @@ class Optimizer {
   Optimizer(model::Asset& asset, const MergeOptions& options, Diagnostics& diag)
       : asset_(asset), options_(options), diag_(diag) {}
   ~Optimizer() {
-    const std::size_t bytes =
-        4 * (incident_total_.capacity() + incident_active_.capacity() + positions_.capacity() +
-             vertices_.capacity() + stamp_of_.capacity() + slot_of_.capacity()) +
-        blocked_.capacity() + removable_.capacity() + pinned_.capacity() +
-        sizeof(BoundaryInfo) * info_.capacity() +
-        8 * (boundary_.capacity() + distinct_.capacity() + keys_.capacity() + values_.capacity()) +
-        24 * barycentric_.capacity();
-    if (bytes <= kKeptTableBytes) SwapTables(KeptTables());
+    Tables t;
+    SwapTables(t);
+    if (t.Bytes() <= kKeptTableBytes) KeptTables() = std::move(t);
   }
   Optimizer(const Optimizer&) = delete;
   Optimizer& operator=(const Optimizer&) = delete;

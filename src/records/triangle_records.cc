@@ -136,9 +136,7 @@ struct EdgeScratch {
   std::vector<std::uint32_t> local, seen, corner, start;  // sorted (local: all kNone between)
   std::vector<std::uint64_t> edges;
   std::size_t Bytes() const {
-    return 4 * (table.capacity() + partner.capacity() + pairs.capacity() + local.capacity() +
-                seen.capacity() + corner.capacity() + start.capacity()) +
-           8 * (keys.capacity() + edges.capacity());
+    return CapacityBytes(table, partner, pairs, keys, local, seen, corner, start, edges);
   }
 };
 // The calling thread keeps its scratch for the next call while it is at most this big.
