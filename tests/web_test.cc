@@ -692,8 +692,10 @@ TEST(BadInput, TruncatedAndCorruptedWebFilesAreErrorsNotCrashes) {
   // What Draco's glTF decoder would follow blindly (fuzzing found it reading out of bounds):
   // refused by our checks first.
   Published plain = PublishAs(input, ".glb", {.draco = false});
-  auto read_edited = [&](const std::function<void(GlbJson&)>& edit) {
-    GlbJson g = SplitGlb(plain.bytes);
+  Published draco = PublishAs(input, ".glb");
+  auto read_edited = [&](const std::function<void(GlbJson&)>& edit,
+                         const std::vector<std::uint8_t>* from = nullptr) {
+    GlbJson g = SplitGlb(from ? *from : plain.bytes);
     edit(g);
     std::string json = g.json.dump();
     while (json.size() % 4) json += ' ';
@@ -712,8 +714,9 @@ TEST(BadInput, TruncatedAndCorruptedWebFilesAreErrorsNotCrashes) {
     Diagnostics diag;
     return formats::gltf::Read(glb, diag);
   };
-  auto rejected = [&](const std::string& what, const std::function<void(GlbJson&)>& edit) {
-    Result<model::Asset> a = read_edited(edit);
+  auto rejected = [&](const std::string& what, const std::function<void(GlbJson&)>& edit,
+                      const std::vector<std::uint8_t>* from = nullptr) {
+    Result<model::Asset> a = read_edited(edit, from);
     EXPECT_FALSE(a.ok()) << what;
     if (!a.ok()) {
       EXPECT_EQ(a.status().code(), ErrorCode::kInvalidInput) << what;
@@ -742,6 +745,50 @@ TEST(BadInput, TruncatedAndCorruptedWebFilesAreErrorsNotCrashes) {
     g.json["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 9999;
   });
   rejected("wrong JSON type", [](GlbJson& g) { g.json["accessors"][0]["type"] = 7; });
+  // Compressed primitives: tinygltf, inside Draco's glTF decoder, dereferenced a missing Draco
+  // attribute (fuzzing found it) and sizes the decoded data from the accessors.
+  EXPECT_TRUE(read_edited([](GlbJson&) {}, &draco.bytes).ok());
+  auto draco_ext = [](GlbJson& g) -> nlohmann::json& {
+    return g.json["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"];
+  };
+  auto accessor_of = [](GlbJson& g, const char* name) -> nlohmann::json& {
+    return g.json["accessors"][g.json["meshes"][0]["primitives"][0]["attributes"][name].get<int>()];
+  };
+  rejected(
+      "Draco attribute id the bitstream lacks",
+      [&](GlbJson& g) { draco_ext(g)["attributes"]["POSITION"] = 77; }, &draco.bytes);
+  rejected(
+      "Draco attribute not among the primitive's",
+      [&](GlbJson& g) { draco_ext(g)["attributes"]["TEXCOORD_5"] = 0; }, &draco.bytes);
+  rejected(
+      "Draco accessor's type", [&](GlbJson& g) { accessor_of(g, "POSITION")["type"] = "VEC4"; },
+      &draco.bytes);
+  rejected(
+      "Draco accessor's component size",
+      [&](GlbJson& g) { accessor_of(g, "NORMAL")["componentType"] = 5121; }, &draco.bytes);
+  rejected(
+      "Draco indices too narrow",
+      [&](GlbJson& g) {
+        ASSERT_GT(accessor_of(g, "POSITION")["count"].get<int>(), 256);
+        g.json["accessors"][g.json["meshes"][0]["primitives"][0]["indices"].get<int>()]
+              ["componentType"] = 5121;
+      },
+      &draco.bytes);
+  rejected(
+      "two primitives on one Draco view",
+      [&](GlbJson& g) {
+        ASSERT_GE(g.json["meshes"].size(), 2u);
+        g.json["meshes"][1]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]
+              ["bufferView"] = draco_ext(g)["bufferView"];
+      },
+      &draco.bytes);
+  rejected(
+      "Draco bitstream that does not decode",
+      [&](GlbJson& g) {
+        const auto& view = g.json["bufferViews"][draco_ext(g)["bufferView"].get<int>()];
+        g.bin[view.value("byteOffset", std::size_t{0})] ^= 0xFF;  // the "DRACO" magic
+      },
+      &draco.bytes);
 
   TempDir dir;
   testing::WriteBytes(dir / "bad.glb", {'g', 'l', 'T', 'F', 2, 0, 0, 0, 9, 9});

@@ -42,21 +42,23 @@ step "fuzz (${fuzz_seconds} s per target)"
 CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DMESHPRESS_FUZZ=ON -DMESHPRESS_TESTS=OFF -DMESHPRESS_BENCH=OFF -DMESHPRESS_WERROR=ON >/dev/null
 cmake --build build-fuzz -j "$jobs" --target fuzz_ogre_binary fuzz_ogre_xml fuzz_max3ds fuzz_web
-run_fuzzer() {  # name seed-folder
-  local work
+run_fuzzer() {  # name seed-folder [more libFuzzer flags]
+  local work name=$1 seeds=$2
+  shift 2
   work=$(mktemp -d)
-  if ! build-fuzz/tools/fuzz/"$1" -max_total_time="$fuzz_seconds" -max_len=262144 \
-      -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -artifact_prefix="$work/" \
-      "$work" "$2" >"$work/log" 2>&1; then
+  if ! build-fuzz/tools/fuzz/"$name" -max_total_time="$fuzz_seconds" -max_len=262144 \
+      -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -artifact_prefix="$work/" "$@" \
+      "$work" "$seeds" >"$work/log" 2>&1; then
     tail -50 "$work/log"
-    echo "fuzzer $1 failed; crashing inputs (base64, so that a CI log reproduces them):"
+    echo "fuzzer $name failed; crashing inputs (base64, so that a CI log reproduces them):"
     for f in "$work"/crash-* "$work"/timeout-* "$work"/oom-* "$work"/leak-*; do
       [ -e "$f" ] || continue
       echo "$f ($(stat -c %s "$f") bytes):"; head -c 65536 "$f" | base64 -w 100
     done
     return 1
   fi
-  grep -E "^(Done|stat::number_of_executed_units)" "$work/log" | sed "s/^/$1: /"
+  grep -E "^(Done|stat::number_of_executed_units)|oom/timeout/crash" "$work/log" | tail -2 |
+    sed "s/^/$name: /"
   rm -rf "$work"
 }
 # Two at a time, one per core (each fuzzer is one process on one core).
@@ -65,10 +67,24 @@ run_fuzzer fuzz_ogre_binary ../shared/corpus/ogre & first=$!
 run_fuzzer fuzz_ogre_xml tools/fuzz/seeds/ogre_xml & second=$!
 wait "$first" || failed=1
 wait "$second" || failed=1
-run_fuzzer fuzz_max3ds ../shared/corpus/3ds || failed=1
+# fuzz_web reads .glb and .drc through Debian's libdraco 1.5.5, whose bitstream decoder has a
+# slow path no check of ours can bound (a count read from the file drives a loop that runs on
+# past the data: up to about 10 s and 256 MB per texture coordinate attribute; README, "Web
+# delivery"). So that target runs in fork mode, where such a unit is counted and skipped; a
+# crash or a sanitizer report still fails the run. Its seeds are publish's own output for a
+# few corpus meshes.
+web_seeds=$(mktemp -d)
+for m in models_cube models_ninja models_knot PCZAppMedia_ROOM_NX testmirroreduvmesh; do
+  build/tools/meshpress publish ../shared/corpus/ogre/$m.mesh "$web_seeds/$m.drc" 2>/dev/null
+  build/tools/meshpress publish ../shared/corpus/ogre/$m.mesh "$web_seeds/$m.glb" 2>/dev/null
+  build/tools/meshpress publish ../shared/corpus/ogre/$m.mesh "$web_seeds/$m.plain.glb" \
+    --no-draco 2>/dev/null
+done
+run_fuzzer fuzz_max3ds ../shared/corpus/3ds & first=$!
+run_fuzzer fuzz_web "$web_seeds" -fork=1 -ignore_timeouts=1 -ignore_ooms=1 & second=$!
+wait "$first" || failed=1
+wait "$second" || failed=1
+rm -rf "$web_seeds"
 ((failed == 0)) || { echo "a fuzzer failed (see above)"; exit 1; }
-# fuzz_web (.glb/.drc through Draco's decoders) is built but not run here: within minutes it
-# finds inputs on which libdraco 1.5.5's bitstream decoder spends seconds and hundreds of MB
-# (a 4.8 KB .drc: 6 s, 240 MB), which no check of ours bounds yet; see the issue notes.
 
 step "all checks passed"

@@ -3,13 +3,24 @@
 // file: an index beyond its accessors, a view beyond its buffer or a node cycle makes it read
 // out of bounds or recurse forever (found by fuzzing). Here every reference and byte range it
 // follows is checked first, so bad input is an error, never a crash.
+//
+// Compressed primitives are decoded here once more: tinygltf, inside Draco's glTF decoder,
+// decodes each KHR_draco_mesh_compression bitstream and then looks the extension's attribute
+// ids up without checking that they exist, sizes the decoded data by the accessor's component
+// type but gives it the Draco attribute's stride, writes indices in the accessor's type
+// (truncating them), and skips a view it has decoded before. So the ids, the accessors'
+// shapes and the views are checked against the decoded mesh.
 #include "formats/gltf/glb_check.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <vector>
+
+#include "draco/compression/decode.h"
+#include "draco/mesh/mesh.h"
 
 namespace meshpress::formats::gltf {
 namespace {
@@ -69,6 +80,55 @@ int ComponentBytes(std::uint64_t type) {
     default:
       return 0;
   }
+}
+
+// A KHR_draco_mesh_compression primitive `p` (its view already checked to lie in `bin`): the
+// bitstream decodes, has every attribute the extension names, and each attribute has the
+// shape its accessor declares, so that what tinygltf writes for it is what the decoder then
+// reads. The accessors' counts may differ: tinygltf replaces them with the decoded ones.
+Status CheckDracoPrimitive(const Json& doc, const Json& p, const std::uint8_t* bin) {
+  const Json& ext = p["extensions"]["KHR_draco_mesh_compression"];
+  if (!ext.contains("attributes") || !ext["attributes"].is_object())
+    return Bad("a KHR_draco_mesh_compression extension has no attributes object");
+  const Json& view = doc.at("bufferViews").at(UInt(ext, "bufferView"));
+  draco::DecoderBuffer buffer;
+  buffer.Init(reinterpret_cast<const char*>(bin + UInt(view, "byteOffset")),
+              UInt(view, "byteLength"));
+  auto decoded = draco::Decoder().DecodeMeshFromBuffer(&buffer);
+  if (!decoded.ok())
+    return Bad("a KHR_draco_mesh_compression bitstream does not decode: " +
+               decoded.status().error_msg_string());
+  const draco::Mesh& mesh = *decoded.value();
+  const Json& accessors = doc.at("accessors");
+  if (p.contains("indices")) {
+    const Json& acc = accessors.at(UInt(p, "indices"));
+    const std::uint64_t type = UInt(acc, "componentType");
+    if ((type != 5121 && type != 5123 && type != 5125) ||
+        Components(acc.value("type", std::string())) != 1)
+      return Bad("an index accessor is not of unsigned scalars");
+    if (type != 5125 && mesh.num_points() > (std::uint64_t{1} << (8 * ComponentBytes(type))))
+      return Bad("a Draco primitive's index type cannot address its " +
+                 std::to_string(mesh.num_points()) + " points");
+  }
+  for (const auto& [name, id] : ext["attributes"].items()) {
+    if (!id.is_number_unsigned() || id.get<std::uint64_t>() > INT32_MAX)
+      return Bad("KHR_draco_mesh_compression attribute " + name + " is not an attribute id");
+    const draco::PointAttribute* a =
+        mesh.GetAttributeByUniqueId(static_cast<std::uint32_t>(id.get<std::uint64_t>()));
+    if (a == nullptr)
+      return Bad("KHR_draco_mesh_compression attribute " + name + " names id " +
+                 std::to_string(id.get<std::uint64_t>()) + ", which its bitstream lacks");
+    if (!p["attributes"].contains(name))
+      return Bad("KHR_draco_mesh_compression attribute " + name +
+                 " is not among the primitive's attributes");
+    const Json& acc = accessors.at(p["attributes"][name].get<std::size_t>());
+    if (Components(acc.value("type", std::string())) != a->num_components() ||
+        ComponentBytes(UInt(acc, "componentType")) != draco::DataTypeLength(a->data_type()) ||
+        a->byte_offset() != 0)
+      return Bad("the accessor of Draco attribute " + name +
+                 " does not match its bitstream (components or component size)");
+  }
+  return Status::Ok();
 }
 
 }  // namespace
@@ -163,6 +223,7 @@ Status CheckGlbUnguarded(std::span<const std::uint8_t> glb) {
     RETURN_IF_ERROR(Index(t, "sampler", n_samplers, "texture"));
   }
   const std::uint8_t* bin = glb.data() + bin_at + 8;
+  std::set<std::uint64_t> draco_views;
   for (const Json& mesh : doc.value("meshes", Json::array())) {
     for (const Json& p : mesh.value("primitives", Json::array())) {
       RETURN_IF_ERROR(Index(p, "material", n_materials, "primitive"));
@@ -184,8 +245,18 @@ Status CheckGlbUnguarded(std::span<const std::uint8_t> glb) {
       if (draco) {
         const Json& ext = p["extensions"]["KHR_draco_mesh_compression"];
         RETURN_IF_ERROR(Index(ext, "bufferView", n_views, "KHR_draco_mesh_compression", true));
-        continue;  // the Draco bitstream decoder checks its own data
+        if (!draco_views.insert(UInt(ext, "bufferView")).second)
+          return Bad("two Draco primitives share one bufferView");
+        RETURN_IF_ERROR(CheckDracoPrimitive(doc, p, bin));
       }
+      // Accessors that the Draco data does not replace must have data of their own.
+      for (const auto& [name, index] : p["attributes"].items())
+        if ((!draco ||
+             !p["extensions"]["KHR_draco_mesh_compression"]["attributes"].contains(name)) &&
+            !doc.at("accessors").at(index.get<std::size_t>()).contains("bufferView"))
+          return Bad("primitive attribute " + name +
+                     " has no bufferView (data of zeros is not read)");
+      if (draco) continue;
       if (!p.contains("indices")) continue;
       // Plain indices must address the attributes' vertices.
       const Json& acc = doc.at("accessors").at(UInt(p, "indices"));
