@@ -28,7 +28,7 @@ target_link_libraries(meshpress_formats PUBLIC meshpress::core
   PRIVATE meshpress_warnings tinyxml2::tinyxml2 FastFloat::fast_float)
 
 # Draco (Debian's shared libdraco) for .drc and .glb; its glTF headers include Eigen and
-# tinygltf. Only the three Draco translation units see these headers.
+# tinygltf. Only the Draco translation units (draco/*.cc, gltf/*.cc) see these headers.
 find_package(draco REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 target_link_libraries(meshpress_formats PRIVATE draco::draco Eigen3::Eigen)

@@ -69,7 +69,10 @@ meshpress_test(optimizer_tests COST 30 optimizer_test.cc optimizer_corpus_test.c
 target_link_libraries(optimizer_tests PRIVATE meshpress_samples)
 # Web delivery: .drc/.glb, publish; draco_decoder, assimp and draco_transcoder as clients.
 meshpress_test(web_tests COST 50 web_test.cc)
-target_link_libraries(web_tests PRIVATE meshpress_samples)
+# The Draco encoder test calls Draco directly (its imported targets are per directory).
+find_package(draco REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+target_link_libraries(web_tests PRIVATE meshpress_samples draco::draco Eigen3::Eigen)
 add_dependencies(web_tests meshpress)
 
 add_subdirectory(browser)

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -14,6 +15,10 @@
 
 #include "base/file_io.h"
 #include "diff/diff.h"
+#include "draco/compression/decode.h"
+#include "draco/compression/expert_encode.h"
+#include "draco/mesh/mesh.h"
+#include "formats/draco/draco_mesh.h"
 #include "formats/draco/drc.h"
 #include "formats/gltf/gltf.h"
 #include "formats/ogre_binary/ogre_binary.h"
@@ -502,6 +507,74 @@ model::Asset Unwelded(const model::Asset& a) {
   out.edge_lists.reset();
   out.lod.reset();
   return out;
+}
+
+// The positions of a Draco bitstream, decoded and sorted (the quantized mesh, whatever the
+// point order).
+std::vector<std::array<float, 3>> DecodedPositions(const std::vector<std::uint8_t>& bytes,
+                                                   std::uint32_t* faces) {
+  draco::DecoderBuffer in;
+  in.Init(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  auto mesh = draco::Decoder().DecodeMeshFromBuffer(&in);
+  EXPECT_TRUE(mesh.ok());
+  std::vector<std::array<float, 3>> out;
+  if (!mesh.ok()) return out;
+  *faces = mesh.value()->num_faces();
+  const draco::PointAttribute* pos =
+      mesh.value()->GetNamedAttribute(draco::GeometryAttribute::POSITION);
+  for (std::uint32_t i = 0; i < mesh.value()->num_points(); ++i)
+    pos->GetMappedValue(draco::PointIndex(i), out.emplace_back().data());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Level 10 searches Draco's predictions: never larger than what Draco itself writes at speed
+// 0 or 3, the same quantized mesh, and smaller somewhere in the corpus.
+TEST(DracoEncode, SearchIsNeverLargerThanDracosOwnChoiceAndDecodesAlike) {
+  std::size_t smaller = 0, primitives = 0;
+  for (const auto& path : TriangleCorpus()) {
+    SCOPED_TRACE(path.filename().string());
+    const model::Asset asset = Load(path);
+    Diagnostics diag;
+    auto parts =
+        formats::draco_io::ToDracoMeshes(asset, formats::draco_io::VOrigin::kAsIs, ".drc", diag);
+    ASSERT_TRUE(parts.ok());
+    for (formats::draco_io::SubmeshMesh& part : *parts) {
+      formats::draco_io::Quantization q;
+      q.position_bits = 14;
+      draco::Mesh& mesh = *part.mesh;
+      const draco::PointAttribute* pos = mesh.GetNamedAttribute(draco::GeometryAttribute::POSITION);
+      float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+      for (std::uint32_t v = 0; v < pos->size(); ++v) {
+        float x[3];
+        pos->GetValue(draco::AttributeValueIndex(v), x);
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], x[k]), hi[k] = std::max(hi[k], x[k]);
+      }
+      std::copy(lo, lo + 3, q.position_origin);
+      q.position_range = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-6f});
+      formats::draco_io::PrepareForEncoding(mesh, q);
+      Result<formats::draco_io::Encoded> searched = formats::draco_io::Encode(mesh, q, 10);
+      ASSERT_TRUE(searched.ok()) << searched.status().ToString();
+      std::uint32_t searched_faces = 0;
+      const auto searched_positions = DecodedPositions(searched->bytes, &searched_faces);
+      EXPECT_EQ(searched_faces, searched->faces);
+      ++primitives;
+      for (int speed : {0, 3}) {
+        draco::ExpertEncoder encoder(mesh);
+        encoder.SetSpeedOptions(speed, speed);
+        formats::draco_io::SetQuantization(encoder, mesh, q);
+        draco::EncoderBuffer buffer;
+        ASSERT_TRUE(encoder.EncodeToBuffer(&buffer).ok());
+        EXPECT_LE(searched->bytes.size(), buffer.size()) << "speed " << speed;
+        if (speed == 0 && searched->bytes.size() < buffer.size()) ++smaller;
+        std::uint32_t faces = 0;
+        EXPECT_EQ(DecodedPositions({buffer.data(), buffer.data() + buffer.size()}, &faces),
+                  searched_positions);
+        EXPECT_EQ(faces, searched_faces);
+      }
+    }
+  }
+  EXPECT_GT(smaller, 0u) << "of " << primitives << " primitives";
 }
 
 // Values that quantize to the same integers are stored once: an unwelded mesh whose copies

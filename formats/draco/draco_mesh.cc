@@ -12,6 +12,7 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "base/parallel.h"
 #include "draco/attributes/attribute_octahedron_transform.h"
 #include "draco/attributes/attribute_quantization_transform.h"
 #include "draco/attributes/geometry_attribute.h"
@@ -646,6 +647,83 @@ void SetQuantization(draco::ExpertEncoder& encoder, const draco::Mesh& mesh,
       encoder.SetAttributeExplicitQuantization(i, g.bits, static_cast<int>(g.min.size()),
                                                g.min.data(), g.range);
   }
+}
+
+Result<Encoded> Encode(const draco::Mesh& mesh, const Quantization& q, int level) {
+  auto check = [](const draco::Status& st) {
+    return st.ok() ? Status::Ok()
+                   : Status(ErrorCode::kUnsupported, "Draco encoder: " + st.error_msg_string());
+  };
+  constexpr int kDefault = draco::PREDICTION_UNDEFINED;
+  // One encoding: speed, edgebreaker coder (or -1: the speed's), prediction per attribute.
+  auto encode = [&](int speed, int coder, const std::vector<int>& predictions) -> Result<Encoded> {
+    draco::ExpertEncoder encoder(mesh);
+    encoder.SetSpeedOptions(speed, speed);
+    encoder.SetTrackEncodedProperties(true);
+    if (coder >= 0) {
+      encoder.SetEncodingMethod(draco::MESH_EDGEBREAKER_ENCODING);
+      encoder.SetEncodingSubmethod(coder);
+    }
+    for (std::size_t i = 0; i < predictions.size(); ++i)
+      if (predictions[i] != kDefault)
+        RETURN_IF_ERROR(
+            check(encoder.SetAttributePredictionScheme(static_cast<int>(i), predictions[i])));
+    SetQuantization(encoder, mesh, q);
+    draco::EncoderBuffer buffer;
+    RETURN_IF_ERROR(check(encoder.EncodeToBuffer(&buffer)));
+    Encoded e;
+    e.bytes.assign(buffer.data(), buffer.data() + buffer.size());
+    e.points = static_cast<std::uint32_t>(encoder.num_encoded_points());
+    e.faces = static_cast<std::uint32_t>(encoder.num_encoded_faces());
+    return e;
+  };
+  const int speed = 10 - std::clamp(level, 0, 10);
+  const std::vector<int> defaults(static_cast<std::size_t>(mesh.num_attributes()), kDefault);
+  ASSIGN_OR_RETURN(Encoded best, encode(speed, -1, defaults));
+  if (level < 10) return best;
+  const std::uint32_t points = best.points, faces = best.faces;
+  Encoded smallest = best;  // speed 0: the start of the search below
+  auto keep_if_smaller = [&](Result<Encoded> e) {
+    if (e.ok() && e->points == points && e->faces == faces && e->bytes.size() < best.bytes.size())
+      best = std::move(*e);
+  };
+  keep_if_smaller(encode(3, -1, defaults));
+  // Then, from Draco's choice at speed 0 (its valence coder; the standard coder never came
+  // out smaller on the corpus), each attribute's other predictions, one attribute at a time
+  // (the attributes are coded one after another on the same traversal), the candidates of
+  // one attribute on parallel threads.
+  std::vector<int> chosen = defaults;
+  for (int i = 0; i < mesh.num_attributes(); ++i) {
+    std::vector<int> candidates;  // besides Draco's own at speed 0
+    switch (mesh.attribute(i)->attribute_type()) {
+      case GeometryAttribute::NORMAL:  // Draco's: geometric
+        candidates = {draco::PREDICTION_DIFFERENCE};
+        break;
+      case GeometryAttribute::TEX_COORD:  // Draco's: portable (two components)
+        candidates = {draco::PREDICTION_DIFFERENCE, draco::MESH_PREDICTION_PARALLELOGRAM};
+        if (mesh.attribute(i)->num_components() != 2)
+          candidates.push_back(draco::MESH_PREDICTION_TEX_COORDS_PORTABLE);
+        break;
+      default:  // Draco's: constrained multi-parallelogram, or parallelogram below 40 points
+        candidates = {draco::PREDICTION_DIFFERENCE, draco::MESH_PREDICTION_PARALLELOGRAM,
+                      draco::MESH_PREDICTION_CONSTRAINED_MULTI_PARALLELOGRAM};
+        break;
+    }
+    std::vector<std::optional<Encoded>> trials(candidates.size());
+    ParallelFor(candidates.size(), ThreadCount(0, candidates.size()), [&](std::size_t c, unsigned) {
+      std::vector<int> trial = chosen;
+      trial[static_cast<std::size_t>(i)] = candidates[c];
+      Result<Encoded> e = encode(0, -1, trial);
+      if (e.ok() && e->points == points && e->faces == faces) trials[c] = std::move(*e);
+    });
+    for (std::size_t c = 0; c < candidates.size(); ++c)
+      if (trials[c] && trials[c]->bytes.size() < smallest.bytes.size()) {
+        chosen[static_cast<std::size_t>(i)] = candidates[c];
+        smallest = std::move(*trials[c]);
+      }
+  }
+  keep_if_smaller(std::move(smallest));
+  return best;
 }
 
 std::uint64_t PrepareForEncoding(draco::Mesh& mesh, Quantization& q) {

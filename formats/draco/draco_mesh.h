@@ -86,6 +86,21 @@ struct Quantization {
 // (after PrepareForEncoding with the same `q`).
 void SetQuantization(draco::ExpertEncoder& encoder, const draco::Mesh& mesh, const Quantization& q);
 
+// Encodes `mesh` (after PrepareForEncoding with `q`) at `level` 0..10 (Draco's speed is 10 -
+// level). At level 10 the smallest of a search is kept: Draco picks each attribute's
+// prediction from the speed alone, and its choice at speed 0 is often not its smallest
+// (publish on the corpus: models_knot.mesh 24% smaller after gzip, models_ShaderSystem.mesh
+// 23%, all 50 meshes 3.8%). The search starts from Draco's speed 0 and tries, one attribute
+// at a time, the other predictions (difference, parallelogram, constrained multi-
+// parallelogram; texture coordinates also the portable one), keeping each that is smaller;
+// Draco's speed 3 is a candidate too. Only bitstreams with all the mesh's points and faces
+// are kept; every candidate decodes to the same quantized mesh.
+struct Encoded {
+  std::vector<std::uint8_t> bytes;
+  std::uint32_t points = 0, faces = 0;  // as encoded
+};
+Result<Encoded> Encode(const draco::Mesh& mesh, const Quantization& q, int level);
+
 // Merges equal attribute values and equal points (lossless): Draco builds connectivity on
 // position values, so seams with distinct UVs or normals would otherwise cut the mesh apart.
 // Then, per float attribute, merges the values that quantize to the same integers under `q`

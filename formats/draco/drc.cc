@@ -190,15 +190,8 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
   q.position_range = range;
   if (const std::uint64_t degenerate = draco_io::PrepareForEncoding(mesh, q))
     diag.Warn("degenerate_triangles", draco_io::DegenerateMessage(degenerate));
-  draco::ExpertEncoder encoder(mesh);
-  const int speed = 10 - std::clamp(options.compression_level, 0, 10);
-  encoder.SetSpeedOptions(speed, speed);
-  draco_io::SetQuantization(encoder, mesh, q);
-  draco::EncoderBuffer buffer;
-  draco::Status st = encoder.EncodeToBuffer(&buffer);
-  if (!st.ok())
-    return Status(ErrorCode::kUnsupported, "Draco encoder: " + std::string(st.error_msg()));
-  return std::vector<std::uint8_t>(buffer.data(), buffer.data() + buffer.size());
+  ASSIGN_OR_RETURN(draco_io::Encoded encoded, draco_io::Encode(mesh, q, options.compression_level));
+  return std::move(encoded.bytes);
 }
 
 Result<model::Asset> Read(std::span<const std::uint8_t> bytes, Diagnostics& diag) {

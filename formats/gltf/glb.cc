@@ -162,10 +162,14 @@ void Trim(Json& doc) {
     for (auto& prim : mesh["primitives"])
       if (prim.value("mode", 4) == 4) prim.erase("mode");
   for (auto& m : doc["materials"]) {
-    if (m.contains("pbrMetallicRoughness") &&
-        m["pbrMetallicRoughness"].value("baseColorFactor", Json::array({1, 1, 1, 1})) ==
-            Json::array({1, 1, 1, 1}))
-      m["pbrMetallicRoughness"].erase("baseColorFactor");
+    if (m.contains("pbrMetallicRoughness")) {
+      Json& pbr = m["pbrMetallicRoughness"];
+      if (pbr.value("baseColorFactor", Json::array({1, 1, 1, 1})) == Json::array({1, 1, 1, 1}))
+        pbr.erase("baseColorFactor");
+      for (const char* factor : {"metallicFactor", "roughnessFactor"})
+        if (pbr.value(factor, 1.0) == 1.0) pbr.erase(factor);
+      if (pbr.empty()) m.erase("pbrMetallicRoughness");
+    }
     if (m.value("emissiveFactor", Json::array({0, 0, 0})) == Json::array({0, 0, 0}))
       m.erase("emissiveFactor");
     if (m.value("alphaMode", std::string("OPAQUE")) == "OPAQUE") m.erase("alphaMode");
@@ -233,29 +237,13 @@ Result<Compressed> Compress(draco::Mesh& mesh, const Grid& grid, int level) {
   std::copy(grid.lo, grid.lo + 3, q.position_origin);
   q.position_range = grid.hi[0] - grid.lo[0];
   c.degenerate = static_cast<std::uint32_t>(draco_io::PrepareForEncoding(mesh, q));
-  draco::ExpertEncoder encoder(mesh);
-  const int speed = 10 - std::clamp(level, 0, 10);
-  encoder.SetSpeedOptions(speed, speed);
-  encoder.SetTrackEncodedProperties(true);
-  draco_io::SetQuantization(encoder, mesh, q);
-  draco::EncoderBuffer buffer;
-  draco::Status st = encoder.EncodeToBuffer(&buffer);
-  if (!st.ok()) return Status(ErrorCode::kUnsupported, "Draco encoder: " + st.error_msg_string());
-  c.points = static_cast<std::uint32_t>(encoder.num_encoded_points());
-  c.faces = static_cast<std::uint32_t>(encoder.num_encoded_faces());
-  // Draco's slowest setting is not always its smallest (its connectivity coders differ by
-  // mesh): at the top level, also try level 7 and keep the smaller bitstream.
-  if (level >= 10) {
-    encoder.SetSpeedOptions(3, 3);
-    draco::EncoderBuffer other;
-    if (encoder.EncodeToBuffer(&other).ok() && other.size() < buffer.size() &&
-        encoder.num_encoded_points() == c.points && encoder.num_encoded_faces() == c.faces)
-      buffer = std::move(other);
-  }
-  c.bytes.assign(buffer.data(), buffer.data() + buffer.size());
+  ASSIGN_OR_RETURN(draco_io::Encoded encoded, draco_io::Encode(mesh, q, level));
+  c.points = encoded.points;
+  c.faces = encoded.faces;
+  c.bytes = std::move(encoded.bytes);
   // The decoded bounds, for POSITION's min/max.
   draco::DecoderBuffer in;
-  in.Init(buffer.data(), buffer.size());
+  in.Init(reinterpret_cast<const char*>(c.bytes.data()), c.bytes.size());
   auto decoded = draco::Decoder().DecodeMeshFromBuffer(&in);
   if (!decoded.ok())
     return Status(ErrorCode::kUnsupported,
