@@ -655,15 +655,11 @@ Result<Encoded> Encode(const draco::Mesh& mesh, const Quantization& q, int level
                    : Status(ErrorCode::kUnsupported, "Draco encoder: " + st.error_msg_string());
   };
   constexpr int kDefault = draco::PREDICTION_UNDEFINED;
-  // One encoding: speed, edgebreaker coder (or -1: the speed's), prediction per attribute.
-  auto encode = [&](int speed, int coder, const std::vector<int>& predictions) -> Result<Encoded> {
+  // One encoding: Draco's speed, and a prediction per attribute (kDefault: the speed's).
+  auto encode = [&](int speed, const std::vector<int>& predictions) -> Result<Encoded> {
     draco::ExpertEncoder encoder(mesh);
     encoder.SetSpeedOptions(speed, speed);
     encoder.SetTrackEncodedProperties(true);
-    if (coder >= 0) {
-      encoder.SetEncodingMethod(draco::MESH_EDGEBREAKER_ENCODING);
-      encoder.SetEncodingSubmethod(coder);
-    }
     for (std::size_t i = 0; i < predictions.size(); ++i)
       if (predictions[i] != kDefault)
         RETURN_IF_ERROR(
@@ -679,7 +675,7 @@ Result<Encoded> Encode(const draco::Mesh& mesh, const Quantization& q, int level
   };
   const int speed = 10 - std::clamp(level, 0, 10);
   const std::vector<int> defaults(static_cast<std::size_t>(mesh.num_attributes()), kDefault);
-  ASSIGN_OR_RETURN(Encoded best, encode(speed, -1, defaults));
+  ASSIGN_OR_RETURN(Encoded best, encode(speed, defaults));
   if (level < 10) return best;
   const std::uint32_t points = best.points, faces = best.faces;
   Encoded smallest = best;  // speed 0: the start of the search below
@@ -687,7 +683,7 @@ Result<Encoded> Encode(const draco::Mesh& mesh, const Quantization& q, int level
     if (e.ok() && e->points == points && e->faces == faces && e->bytes.size() < best.bytes.size())
       best = std::move(*e);
   };
-  keep_if_smaller(encode(3, -1, defaults));
+  keep_if_smaller(encode(3, defaults));
   // Then, from Draco's choice at speed 0 (its valence coder; the standard coder never came
   // out smaller on the corpus), each attribute's other predictions, one attribute at a time
   // (the attributes are coded one after another on the same traversal), the candidates of
@@ -699,10 +695,8 @@ Result<Encoded> Encode(const draco::Mesh& mesh, const Quantization& q, int level
       case GeometryAttribute::NORMAL:  // Draco's: geometric
         candidates = {draco::PREDICTION_DIFFERENCE};
         break;
-      case GeometryAttribute::TEX_COORD:  // Draco's: portable (two components)
+      case GeometryAttribute::TEX_COORD:  // Draco's: portable (ours have two components)
         candidates = {draco::PREDICTION_DIFFERENCE, draco::MESH_PREDICTION_PARALLELOGRAM};
-        if (mesh.attribute(i)->num_components() != 2)
-          candidates.push_back(draco::MESH_PREDICTION_TEX_COORDS_PORTABLE);
         break;
       default:  // Draco's: constrained multi-parallelogram, or parallelogram below 40 points
         candidates = {draco::PREDICTION_DIFFERENCE, draco::MESH_PREDICTION_PARALLELOGRAM,
@@ -713,7 +707,7 @@ Result<Encoded> Encode(const draco::Mesh& mesh, const Quantization& q, int level
     ParallelFor(candidates.size(), ThreadCount(0, candidates.size()), [&](std::size_t c, unsigned) {
       std::vector<int> trial = chosen;
       trial[static_cast<std::size_t>(i)] = candidates[c];
-      Result<Encoded> e = encode(0, -1, trial);
+      Result<Encoded> e = encode(0, trial);
       if (e.ok() && e->points == points && e->faces == faces) trials[c] = std::move(*e);
     });
     for (std::size_t c = 0; c < candidates.size(); ++c)

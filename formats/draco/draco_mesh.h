@@ -92,7 +92,7 @@ void SetQuantization(draco::ExpertEncoder& encoder, const draco::Mesh& mesh, con
 // (publish on the corpus: models_knot.mesh 24% smaller after gzip, models_ShaderSystem.mesh
 // 23%, all 50 meshes 3.8%). The search starts from Draco's speed 0 and tries, one attribute
 // at a time, the other predictions (difference, parallelogram, constrained multi-
-// parallelogram; texture coordinates also the portable one), keeping each that is smaller;
+// parallelogram), keeping each that is smaller;
 // Draco's speed 3 is a candidate too. Only bitstreams with all the mesh's points and faces
 // are kept; every candidate decodes to the same quantized mesh.
 struct Encoded {
