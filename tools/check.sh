@@ -74,11 +74,17 @@ wait "$second" || failed=1
 # crash or a sanitizer report still fails the run. Its seeds are publish's own output for a
 # few corpus meshes.
 web_seeds=$(mktemp -d)
+seed() {  # mesh output [publish options]: publish's warnings are not this step's business
+  local log
+  if ! log=$(build/tools/meshpress publish "../shared/corpus/ogre/$1.mesh" "$web_seeds/$2" \
+      "${@:3}" 2>&1); then
+    echo "$log"; echo "making the fuzz_web seed $2 failed"; exit 1
+  fi
+}
 for m in models_cube models_ninja models_knot PCZAppMedia_ROOM_NX testmirroreduvmesh; do
-  build/tools/meshpress publish ../shared/corpus/ogre/$m.mesh "$web_seeds/$m.drc" 2>/dev/null
-  build/tools/meshpress publish ../shared/corpus/ogre/$m.mesh "$web_seeds/$m.glb" 2>/dev/null
-  build/tools/meshpress publish ../shared/corpus/ogre/$m.mesh "$web_seeds/$m.plain.glb" \
-    --no-draco 2>/dev/null
+  seed "$m" "$m.drc"
+  seed "$m" "$m.glb"
+  seed "$m" "$m.plain.glb" --no-draco
 done
 run_fuzzer fuzz_max3ds ../shared/corpus/3ds & first=$!
 run_fuzzer fuzz_web "$web_seeds" -fork=1 -ignore_timeouts=1 -ignore_ooms=1 & second=$!
