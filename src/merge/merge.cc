@@ -73,12 +73,22 @@ struct RegionWork {
 // from call to call while they are small (a dozen allocations fewer per call), like the
 // records' scratch.
 struct Tables {
-  std::vector<std::uint32_t> incident_total, incident_active, positions, vertices, stamp_of,
-      slot_of;
-  std::vector<std::uint8_t> blocked, removable, pinned;
+  std::vector<std::uint32_t> incident_total, incident_active;
+  std::vector<std::uint8_t> blocked, removable;
+  std::vector<std::uint8_t> pinned;  // corners of the regions PinIfMinimalPair settled
+  // Pools of every region's positions, vertices, boundary ends and boundary edges.
+  std::vector<std::uint32_t> positions, vertices;
   std::vector<BoundaryInfo> info;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary, distinct;
+  // Each region's directed boundary edges: welded positions while Prepare collects them, the
+  // pool indices of those positions once it has sorted them (a region that failed before
+  // keeps positions, and is not read again).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary;
+  // Scratch reused from region to region.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> distinct;  // (position, vertex)
   std::vector<std::uint64_t> keys;
+  // By welded position: the region (Optimizer::stamp_) that last saw it and its index in
+  // distinct.
+  std::vector<std::uint32_t> stamp_of, slot_of;
   std::vector<double> values;
   std::vector<std::array<double, 3>> barycentric;
   std::size_t Bytes() const {
@@ -94,9 +104,7 @@ class Optimizer {
   Optimizer(model::Asset& asset, const MergeOptions& options, Diagnostics& diag)
       : asset_(asset), options_(options), diag_(diag) {}
   ~Optimizer() {
-    Tables t;
-    SwapTables(t);
-    if (t.Bytes() <= kKeptTableBytes) KeptTables() = std::move(t);
+    if (t_.Bytes() <= kKeptTableBytes) KeptTables() = std::move(t_);
   }
   Optimizer(const Optimizer&) = delete;
   Optimizer& operator=(const Optimizer&) = delete;
@@ -129,31 +137,14 @@ class Optimizer {
     return tables;
   }
   void TakeTables() {
-    SwapTables(KeptTables());
-    positions_.clear();
-    vertices_.clear();
-    info_.clear();
-    boundary_.clear();
-    distinct_.clear();
-    keys_.clear();
-    barycentric_.clear();
-  }
-  void SwapTables(Tables& t) {
-    incident_total_.swap(t.incident_total);
-    incident_active_.swap(t.incident_active);
-    positions_.swap(t.positions);
-    vertices_.swap(t.vertices);
-    stamp_of_.swap(t.stamp_of);
-    slot_of_.swap(t.slot_of);
-    blocked_.swap(t.blocked);
-    removable_.swap(t.removable);
-    pinned_.swap(t.pinned);
-    info_.swap(t.info);
-    boundary_.swap(t.boundary);
-    distinct_.swap(t.distinct);
-    keys_.swap(t.keys);
-    values_.swap(t.values);
-    barycentric_.swap(t.barycentric);
+    std::swap(t_, KeptTables());
+    t_.positions.clear();
+    t_.vertices.clear();
+    t_.info.clear();
+    t_.boundary.clear();
+    t_.distinct.clear();
+    t_.keys.clear();
+    t_.barycentric.clear();
   }
   static TriangulateScratch& ThreadScratch() {
     thread_local TriangulateScratch scratch;
@@ -168,11 +159,11 @@ class Optimizer {
     w.reason = std::move(reason);
   }
   std::span<const std::uint32_t> Positions(const RegionWork& w) const {
-    return {positions_.data() + w.first, w.count};
+    return {t_.positions.data() + w.first, w.count};
   }
   // The region's boundary edges, as pool indices (after Prepare).
   std::span<const std::pair<std::uint32_t, std::uint32_t>> Boundary(const RegionWork& w) const {
-    return {boundary_.data() + w.first_boundary, w.boundary_count};
+    return {t_.boundary.data() + w.first_boundary, w.boundary_count};
   }
   // Index of position `p` of region `w` in the pools (p must be one of its positions).
   std::size_t At(const RegionWork& w, std::uint32_t p) const {
@@ -186,26 +177,10 @@ class Optimizer {
   Diagnostics& diag_;
   records::AssetRecords rec_;
   std::vector<RegionWork> work_;
-  std::vector<std::uint32_t> incident_total_, incident_active_;
-  std::vector<std::uint8_t> blocked_, removable_;
-  std::vector<std::uint8_t> pinned_;  // corners of the regions PinIfMinimalPair settled
+  Tables t_;  // per position and per region (taken from KeptTables() after the records)
   // Per submesh: its indices before Apply replaced them (empty: not replaced).
   std::vector<std::vector<std::uint32_t>> original_indices_;
-  // Pools of every region's positions, vertices, boundary ends and boundary edges.
-  std::vector<std::uint32_t> positions_, vertices_;
-  std::vector<BoundaryInfo> info_;
-  // Each region's directed boundary edges: welded positions while Prepare collects them, the
-  // pool indices of those positions once it has sorted them (a region that failed before
-  // keeps positions, and is not read again).
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary_;
-  // Scratch reused from region to region.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> distinct_;  // (position, vertex)
-  std::vector<std::uint64_t> keys_;
-  // By welded position: the region (stamp_) that last saw it and its index in distinct_.
-  std::vector<std::uint32_t> stamp_of_, slot_of_;
-  std::uint32_t stamp_ = 0;
-  std::vector<double> values_;
-  std::vector<std::array<double, 3>> barycentric_;
+  std::uint32_t stamp_ = 0;  // the current region's, for t_.stamp_of
   MergeReport report_;
 };
 
@@ -248,11 +223,11 @@ void Optimizer::Prepare(RegionWork& w) {
   // Distinct positions by stamp (no sort of all corners): one vertex per position, the
   // lowest, and every other one there must have its attributes.
   ++stamp_;
-  distinct_.clear();
-  keys_.clear();
+  t_.distinct.clear();
+  t_.keys.clear();
   bool seam = false;
   std::size_t interior = 0;  // record edges with their neighbour in the region (two per edge)
-  w.first_boundary = boundary_.size();
+  w.first_boundary = t_.boundary.size();
   const std::vector<std::uint32_t>& idx = asset_.submeshes[w.submesh].index.indices;
   // Folds: in exact mode there are none. A region's triangles are non-degenerate and
   // joined by exactly coplanar pairs whose third corners lie on opposite sides of the shared
@@ -269,11 +244,11 @@ void Optimizer::Prepare(RegionWork& w) {
       return Fail(w, "a triangle is folded or degenerate in the region's projection");
     for (std::uint32_t k = 0; k < 3; ++k) {
       const std::uint32_t p = t.position[k], v = idx[3 * r + k];
-      if (stamp_of_[p] != stamp_) {
-        stamp_of_[p] = stamp_;
-        slot_of_[p] = static_cast<std::uint32_t>(distinct_.size());
-        distinct_.push_back({p, v});
-      } else if (std::uint32_t& first = distinct_[slot_of_[p]].second; first != v) {
+      if (t_.stamp_of[p] != stamp_) {
+        t_.stamp_of[p] = stamp_;
+        t_.slot_of[p] = static_cast<std::uint32_t>(t_.distinct.size());
+        t_.distinct.push_back({p, v});
+      } else if (std::uint32_t& first = t_.distinct[t_.slot_of[p]].second; first != v) {
         seam = seam || !g.SameAttributes(first, v);
         first = std::min(first, v);
       }
@@ -283,39 +258,39 @@ void Optimizer::Prepare(RegionWork& w) {
         continue;
       }
       const std::uint32_t q = t.position[(k + 1) % 3];
-      boundary_.push_back({p, q});
-      keys_.push_back(std::uint64_t{std::min(p, q)} << 32 | std::max(p, q));
+      t_.boundary.push_back({p, q});
+      t_.keys.push_back(std::uint64_t{std::min(p, q)} << 32 | std::max(p, q));
     }
   }
   if (seam) return Fail(w, "attribute seam inside the region (one position, two attribute sets)");
-  w.boundary_count = boundary_.size() - w.first_boundary;
-  std::sort(distinct_.begin(), distinct_.end());
-  w.first = positions_.size();
-  for (std::size_t i = 0; i < distinct_.size(); ++i) {
-    slot_of_[distinct_[i].first] = static_cast<std::uint32_t>(i);
-    positions_.push_back(distinct_[i].first);
-    vertices_.push_back(distinct_[i].second);
-    info_.emplace_back();
+  w.boundary_count = t_.boundary.size() - w.first_boundary;
+  std::sort(t_.distinct.begin(), t_.distinct.end());
+  w.first = t_.positions.size();
+  for (std::size_t i = 0; i < t_.distinct.size(); ++i) {
+    t_.slot_of[t_.distinct[i].first] = static_cast<std::uint32_t>(i);
+    t_.positions.push_back(t_.distinct[i].first);
+    t_.vertices.push_back(t_.distinct[i].second);
+    t_.info.emplace_back();
   }
-  w.count = positions_.size() - w.first;
+  w.count = t_.positions.size() - w.first;
   // (The region's boundary edges become pool indices here.)
   for (std::size_t k = w.first_boundary; k < w.first_boundary + w.boundary_count; ++k) {
-    auto& [a, b] = boundary_[k];
-    a = static_cast<std::uint32_t>(w.first + slot_of_[a]);
-    b = static_cast<std::uint32_t>(w.first + slot_of_[b]);
-    BoundaryInfo& out = info_[a];
+    auto& [a, b] = t_.boundary[k];
+    a = static_cast<std::uint32_t>(w.first + t_.slot_of[a]);
+    b = static_cast<std::uint32_t>(w.first + t_.slot_of[b]);
+    BoundaryInfo& out = t_.info[a];
     ++out.out_count;
     out.to = b;
-    BoundaryInfo& in = info_[b];
+    BoundaryInfo& in = t_.info[b];
     ++in.in_count;
     in.from = a;
   }
   // Distinct edges: the interior ones (each shared by exactly two records: their edge lists
   // had no third entry) and the distinct boundary ones (non-manifold input repeats some).
-  std::sort(keys_.begin(), keys_.end());
+  std::sort(t_.keys.begin(), t_.keys.end());
   const std::size_t edges =
       interior / 2 +
-      static_cast<std::size_t>(std::unique(keys_.begin(), keys_.end()) - keys_.begin());
+      static_cast<std::size_t>(std::unique(t_.keys.begin(), t_.keys.end()) - t_.keys.begin());
   w.chi = static_cast<std::int64_t>(w.count) - static_cast<std::int64_t>(edges) +
           static_cast<std::int64_t>(w.records.size());
   // The affine-attribute check, for regions with a vertex that could go (inside, or straight
@@ -326,9 +301,9 @@ void Optimizer::Prepare(RegionWork& w) {
   // round.)
   bool candidate = false;
   for (std::size_t i = w.first; i < w.first + w.count; ++i) {
-    info_[i].through = Through(w, i);
+    t_.info[i].through = Through(w, i);
     candidate =
-        candidate || (info_[i].in_count == 0 && info_[i].out_count == 0) || info_[i].through;
+        candidate || (t_.info[i].in_count == 0 && t_.info[i].out_count == 0) || t_.info[i].through;
   }
   if (!candidate) return;
   if (const std::string_view attribute = CheckAffine(w); !attribute.empty()) {
@@ -365,15 +340,15 @@ std::string_view Optimizer::CheckAffine(RegionWork& w) {
   if (best <= 0) return "POSITION";
   Point2 A = Project(P[a], w.axis), B = Project(P[b], w.axis), C = Project(P[c], w.axis);
   double det = Area2(A, B, C);
-  std::uint32_t va = vertices_[At(w, a)], vb = vertices_[At(w, b)], vc = vertices_[At(w, c)];
+  std::uint32_t va = t_.vertices[At(w, a)], vb = t_.vertices[At(w, b)], vc = t_.vertices[At(w, c)];
   // Each position's barycentric coordinates in A, B, C (the same for every element), when
   // an element is not the same everywhere.
-  barycentric_.clear();
+  t_.barycentric.clear();
   auto barycentric = [&]() {
-    if (!barycentric_.empty()) return;
+    if (!t_.barycentric.empty()) return;
     for (std::size_t i = 0; i < w.count; ++i) {
       Point2 q = Project(P[positions[i]], w.axis);
-      barycentric_.push_back({Area2(q, B, C) / det, Area2(A, q, C) / det, Area2(A, B, q) / det});
+      t_.barycentric.push_back({Area2(q, B, C) / det, Area2(A, q, C) / det, Area2(A, B, q) / det});
     }
   };
   // The records' columns: every element but the position, in the order of vd->elements.
@@ -383,10 +358,10 @@ std::string_view Optimizer::CheckAffine(RegionWork& w) {
     if (&e == pos) continue;
     const records::GeometryRecords::Column& col = columns[column++];
     // The same bytes at every vertex (a flat region's normal): affine, nothing to decode.
-    const std::uint8_t* first = col.at(vertices_[w.first]);
+    const std::uint8_t* first = col.at(t_.vertices[w.first]);
     std::size_t same = 1;
-    while (same < w.count &&
-           records::GeometryRecords::SameBytes(col.at(vertices_[w.first + same]), first, col.size))
+    while (same < w.count && records::GeometryRecords::SameBytes(
+                                 col.at(t_.vertices[w.first + same]), first, col.size))
       ++same;
     if (same == w.count) continue;
     barycentric();
@@ -411,14 +386,14 @@ std::string_view Optimizer::CheckAffine(RegionWork& w) {
     decode(va, fa);
     decode(vb, fb);
     decode(vc, fc);
-    std::vector<double>& values = values_;  // comps per position
+    std::vector<double>& values = t_.values;  // comps per position
     values.resize(w.count * static_cast<std::size_t>(comps));
-    for (std::size_t i = 0; i < w.count; ++i) decode(vertices_[w.first + i], &values[i * comps]);
+    for (std::size_t i = 0; i < w.count; ++i) decode(t_.vertices[w.first + i], &values[i * comps]);
     double maxabs = 1;
     for (double f : values) maxabs = std::max(maxabs, std::fabs(f));
     const double tol = 4.0 * std::numeric_limits<float>::epsilon() * maxabs;
     for (std::size_t i = 0; i < w.count; ++i) {
-      const auto [la, lb, lc] = barycentric_[i];
+      const auto [la, lb, lc] = t_.barycentric[i];
       for (int k = 0; k < comps; ++k) {
         double f = values[i * comps + k];
         if (constant) {
@@ -436,11 +411,11 @@ std::string_view Optimizer::CheckAffine(RegionWork& w) {
 }
 
 bool Optimizer::Through(const RegionWork& w, std::size_t i) const {
-  const BoundaryInfo& info = info_[i];
+  const BoundaryInfo& info = t_.info[i];
   if (info.in_count != 1 || info.out_count != 1) return false;
   const auto& P = rec_.positions;
-  Point2 u = Project(P[positions_[info.from]], w.axis), m = Project(P[positions_[i]], w.axis),
-         v = Project(P[positions_[info.to]], w.axis);
+  Point2 u = Project(P[t_.positions[info.from]], w.axis), m = Project(P[t_.positions[i]], w.axis),
+         v = Project(P[t_.positions[info.to]], w.axis);
   return Orient2D(u, m, v) == 0 && (((u.x < m.x && m.x < v.x) || (v.x < m.x && m.x < u.x)) ||
                                     ((u.y < m.y && m.y < v.y) || (v.y < m.y && m.y < u.y)));
 }
@@ -469,37 +444,37 @@ bool Optimizer::PinIfMinimalPair(const TriangleRecordSet& set,
     const Point2 pm = Project(P[m], axis);
     if (Orient2D(pc, pm, pd) == 0) return false;  // straight (or worse): the full analysis
   }
-  for (std::uint32_t m : {p, q, c, d}) pinned_[m] = 1;
+  for (std::uint32_t m : {p, q, c, d}) t_.pinned[m] = 1;
   return true;
 }
 
 void Optimizer::ComputeRemovable() {
-  std::fill(incident_active_.begin(), incident_active_.end(), 0);
-  blocked_ = pinned_;
+  std::fill(t_.incident_active.begin(), t_.incident_active.end(), 0);
+  t_.blocked = t_.pinned;
   for (const RegionWork& w : work_) {
     if (w.failed) continue;
     const TriangleRecordSet& set = rec_.submeshes[w.submesh];
     for (std::uint32_t r : w.records)
-      for (std::uint32_t p : set.records[r].position) ++incident_active_[p];
+      for (std::uint32_t p : set.records[r].position) ++t_.incident_active[p];
     for (std::size_t i = w.first; i < w.first + w.count; ++i) {
-      const BoundaryInfo& info = info_[i];
+      const BoundaryInfo& info = t_.info[i];
       if (info.in_count == 0 && info.out_count == 0) continue;
-      const std::uint32_t p = positions_[i];
-      if (!info.through) blocked_[p] = 1;
+      const std::uint32_t p = t_.positions[i];
+      if (!info.through) t_.blocked[p] = 1;
     }
   }
-  for (std::size_t p = 0; p < removable_.size(); ++p)
-    removable_[p] =
-        !blocked_[p] && incident_total_[p] > 0 && incident_total_[p] == incident_active_[p];
+  for (std::size_t p = 0; p < t_.removable.size(); ++p)
+    t_.removable[p] =
+        !t_.blocked[p] && t_.incident_total[p] > 0 && t_.incident_total[p] == t_.incident_active[p];
 }
 
 std::uint64_t Optimizer::LowerBound(const RegionWork& w, std::uint64_t* signature) const {
   std::uint64_t removed = 0, removed_boundary = 0, sig = 0x12345;
   for (std::size_t i = w.first; i < w.first + w.count; ++i) {
-    const std::uint32_t p = positions_[i];
-    if (removable_[p]) {
+    const std::uint32_t p = t_.positions[i];
+    if (t_.removable[p]) {
       ++removed;
-      if (info_[i].in_count != 0 || info_[i].out_count != 0) ++removed_boundary;
+      if (t_.info[i].in_count != 0 || t_.info[i].out_count != 0) ++removed_boundary;
       sig = (sig ^ p) * 0x100000001B3ull;
     }
   }
@@ -527,8 +502,8 @@ void Optimizer::Triangulate(RegionWork& w, TriangulateScratch& s) {
   s.directed.reserve(3 * w.lower_bound);
   s.tri.triangles.reserve(w.lower_bound);
   for (std::size_t i = 0; i < w.count; ++i) {
-    const std::uint32_t p = positions_[w.first + i];
-    if (removable_[p]) continue;
+    const std::uint32_t p = t_.positions[w.first + i];
+    if (t_.removable[p]) continue;
     local[i] = static_cast<std::uint32_t>(points.size());
     points.push_back(Project(P[p], w.axis));
     global.push_back(static_cast<std::uint32_t>(w.first + i));
@@ -536,10 +511,10 @@ void Optimizer::Triangulate(RegionWork& w, TriangulateScratch& s) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>>& segments = s.segments;
   segments.clear();
   for (auto [a, b] : Boundary(w)) {  // pool indices
-    if (removable_[positions_[a]]) continue;
+    if (t_.removable[t_.positions[a]]) continue;
     std::size_t guard = 0;
-    while (removable_[positions_[b]] && guard++ <= w.boundary_count) b = info_[b].to;
-    if (removable_[positions_[b]]) return Fail(w, "a boundary loop lost all its vertices");
+    while (t_.removable[t_.positions[b]] && guard++ <= w.boundary_count) b = t_.info[b].to;
+    if (t_.removable[t_.positions[b]]) return Fail(w, "a boundary loop lost all its vertices");
     segments.push_back({local[a - w.first], local[b - w.first]});
   }
   w.has_result = false;
@@ -582,7 +557,8 @@ void Optimizer::Triangulate(RegionWork& w, TriangulateScratch& s) {
   w.result.clear();
   w.result.reserve(tri.triangles.size());
   for (const auto& t : tri.triangles)
-    w.result.push_back({vertices_[global[t[0]]], vertices_[global[t[1]]], vertices_[global[t[2]]]});
+    w.result.push_back(
+        {t_.vertices[global[t[0]]], t_.vertices[global[t[1]]], t_.vertices[global[t[2]]]});
   w.has_result = true;
 }
 
@@ -600,13 +576,13 @@ Result<MergeReport> Optimizer::Run() {
   // changed the heap's layout enough to raise the 10M-triangle sample's peak by 37 MB.)
   TakeTables();
   const std::size_t np = rec_.positions.size();
-  incident_total_.assign(np, 0);
-  incident_active_.assign(np, 0);
-  blocked_.assign(np, 0);
-  removable_.assign(np, 0);
-  pinned_.assign(np, 0);
-  stamp_of_.assign(np, 0);
-  slot_of_.resize(np);
+  t_.incident_total.assign(np, 0);
+  t_.incident_active.assign(np, 0);
+  t_.blocked.assign(np, 0);
+  t_.removable.assign(np, 0);
+  t_.pinned.assign(np, 0);
+  t_.stamp_of.assign(np, 0);
+  t_.slot_of.resize(np);
   // Reserved, not touched: no page is faulted in beyond what is written.
   std::size_t regions = 0, region_records = 0, largest = 0;
   for (const TriangleRecordSet& set : rec_.submeshes) {
@@ -617,14 +593,14 @@ Result<MergeReport> Optimizer::Run() {
   }
   work_.reserve(regions);
   // The per-region scratch, for the largest region's corners.
-  distinct_.reserve(3 * largest);
-  keys_.reserve(3 * largest);
-  barycentric_.reserve(3 * largest);
-  values_.reserve(4 * 3 * largest);
-  positions_.reserve(3 * region_records);
-  vertices_.reserve(3 * region_records);
-  info_.reserve(3 * region_records);
-  boundary_.reserve(3 * region_records);
+  t_.distinct.reserve(3 * largest);
+  t_.keys.reserve(3 * largest);
+  t_.barycentric.reserve(3 * largest);
+  t_.values.reserve(4 * 3 * largest);
+  t_.positions.reserve(3 * region_records);
+  t_.vertices.reserve(3 * region_records);
+  t_.info.reserve(3 * region_records);
+  t_.boundary.reserve(3 * region_records);
   // Every triangle of every submesh counts, whatever its operation.
   for (std::uint32_t s = 0; s < asset_.submeshes.size(); ++s) {
     const model::SubMesh& sm = asset_.submeshes[s];
@@ -637,12 +613,12 @@ Result<MergeReport> Optimizer::Run() {
       if (!g.present) continue;
       for (const auto& t : records::SubmeshTriangles(sm, asset_))
         for (std::uint32_t v : t)
-          if (v < g.position.size()) ++incident_total_[g.position[v]];
+          if (v < g.position.size()) ++t_.incident_total[g.position[v]];
       continue;
     }
     for (const TriangleRecord& r : set.records)
       for (std::uint32_t p : r.position)
-        if (p < np) ++incident_total_[p];
+        if (p < np) ++t_.incident_total[p];
     for (std::uint32_t k = 0; k < set.regions.size(); ++k) {
       ++report_.regions;
       if (PinIfMinimalPair(set, set.regions[k])) {
