@@ -5,11 +5,11 @@
 #include <chrono>
 #include <map>
 
-#include "base/json.h"
-#include "diff/diff.h"
 #include "formats/draco/draco_mesh.h"
 #include "formats/draco/drc.h"
 #include "formats/gltf/gltf.h"
+#include "src/base/json.h"
+#include "src/diff/diff.h"
 
 namespace meshpress::publish {
 

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "base/diagnostics.h"
-#include "base/status.h"
-#include "merge/merge.h"
-#include "model/asset.h"
+#include "src/base/diagnostics.h"
+#include "src/base/status.h"
+#include "src/merge/merge.h"
+#include "src/model/asset.h"
 
 namespace meshpress::publish {
 

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 add_library(meshpress_samples STATIC sample_meshes.cc)
-target_include_directories(meshpress_samples PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(meshpress_samples PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(meshpress_samples PUBLIC meshpress::core PRIVATE meshpress_warnings)
 
 add_executable(make_samples make_samples.cc)

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "base/file_io.h"
 #include "formats/ogre_binary/ogre_binary.h"
-#include "sample_meshes.h"
+#include "samples/sample_meshes.h"
+#include "src/base/file_io.h"
 
 int main(int argc, char** argv) {
   bool big = argc == 3 && std::string(argv[2]) == "--big";

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Builders of the sample meshes.
-#include "sample_meshes.h"
+#include "samples/sample_meshes.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
 
-#include "model/vertex_format.h"
+#include "src/model/vertex_format.h"
 
 namespace meshpress::samples {
 

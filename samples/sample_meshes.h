@@ -8,7 +8,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "model/asset.h"
+#include "src/model/asset.h"
 
 namespace meshpress::samples {
 

@@ -17,7 +17,7 @@ add_library(meshpress_core
   merge/triangulate.cc
 )
 add_library(meshpress::core ALIAS meshpress_core)
-target_include_directories(meshpress_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(meshpress_core PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(meshpress_core PUBLIC Threads::Threads PRIVATE meshpress_warnings)
 

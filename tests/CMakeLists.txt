@@ -5,7 +5,7 @@ include(GoogleTest)
 get_filename_component(MESHPRESS_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 
 add_library(meshpress_test_util STATIC test_util.cc asset_testing.cc surface_checker.cc)
-target_include_directories(meshpress_test_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(meshpress_test_util PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(meshpress_test_util PRIVATE
   MESHPRESS_SHARED_DIR="${MESHPRESS_SHARED_DIR}"
   MESHPRESS_BINARY="$<TARGET_FILE:meshpress>")

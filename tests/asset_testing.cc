@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Implementation of the Asset test helpers.
-#include "asset_testing.h"
+#include "tests/asset_testing.h"
 
 namespace meshpress::testing {
 

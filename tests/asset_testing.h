@@ -5,8 +5,8 @@
 #include <set>
 #include <string>
 
-#include "base/diagnostics.h"
-#include "model/asset.h"
+#include "src/base/diagnostics.h"
+#include "src/model/asset.h"
 
 namespace meshpress::testing {
 

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "test_util.h"
+#include "tests/test_util.h"
 
 namespace meshpress {
 namespace {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // meshpress diff: identical meshes are at distance 0; a moved vertex, a shifted UV, a deleted
 // submesh or a renamed material are found and named; the picture shows where.
-#include "diff/diff.h"
+#include "src/diff/diff.h"
 
 #include <gtest/gtest.h>
 #include <stb/stb_image.h>
@@ -9,13 +9,13 @@
 #include <cmath>
 #include <random>
 
-#include "diff/render.h"
 #include "formats/ogre_binary/ogre_binary.h"
 #include "formats/ogre_xml/ogre_xml.h"
-#include "merge/merge.h"
-#include "model/vertex_format.h"
-#include "sample_meshes.h"
-#include "test_util.h"
+#include "samples/sample_meshes.h"
+#include "src/diff/render.h"
+#include "src/merge/merge.h"
+#include "src/model/vertex_format.h"
+#include "tests/test_util.h"
 
 namespace meshpress {
 namespace {

@@ -7,8 +7,8 @@
 
 #include "formats/max3ds/max3ds.h"
 #include "formats/ogre_binary/ogre_binary.h"
-#include "max3ds_testing.h"
-#include "test_util.h"
+#include "tests/max3ds_testing.h"
+#include "tests/test_util.h"
 
 namespace meshpress {
 namespace {

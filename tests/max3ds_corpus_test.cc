@@ -13,8 +13,8 @@
 #include <set>
 
 #include "formats/max3ds/max3ds.h"
-#include "max3ds_testing.h"
-#include "test_util.h"
+#include "tests/max3ds_testing.h"
+#include "tests/test_util.h"
 
 namespace meshpress {
 namespace {

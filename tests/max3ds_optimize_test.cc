@@ -6,12 +6,12 @@
 
 #include <bit>
 
-#include "diff/diff.h"
 #include "formats/max3ds/max3ds.h"
-#include "merge/merge.h"
-#include "sample_meshes.h"
-#include "surface_checker.h"
-#include "test_util.h"
+#include "samples/sample_meshes.h"
+#include "src/diff/diff.h"
+#include "src/merge/merge.h"
+#include "tests/surface_checker.h"
+#include "tests/test_util.h"
 
 namespace meshpress {
 namespace {

@@ -8,9 +8,9 @@
 
 #include "formats/max3ds/max3ds.h"
 #include "formats/max3ds/smoothing.h"
-#include "max3ds_testing.h"
-#include "model/vertex_format.h"
-#include "test_util.h"
+#include "src/model/vertex_format.h"
+#include "tests/max3ds_testing.h"
+#include "tests/test_util.h"
 
 namespace meshpress {
 namespace {

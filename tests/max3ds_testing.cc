@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Implementation of the .3ds test helpers. Chunk ids are spelled out from 3ds-format.md so
 // that the tests do not share the reader's table.
-#include "max3ds_testing.h"
+#include "tests/max3ds_testing.h"
 
 #include <bit>
 #include <cstring>
 #include <sstream>
 
-#include "model/vertex_format.h"
-#include "test_util.h"
+#include "src/model/vertex_format.h"
+#include "tests/test_util.h"
 
 namespace meshpress::testing {
 

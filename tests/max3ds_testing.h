@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "model/asset.h"
+#include "src/model/asset.h"
 
 namespace meshpress::testing {
 

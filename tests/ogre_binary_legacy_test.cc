@@ -6,9 +6,9 @@
 
 #include <cstring>
 
-#include "base/byte_io.h"
 #include "formats/ogre_binary/ogre_binary.h"
-#include "model/vertex_format.h"
+#include "src/base/byte_io.h"
+#include "src/model/vertex_format.h"
 
 namespace meshpress {
 namespace {

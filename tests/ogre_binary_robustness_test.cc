@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <set>
 
-#include "base/byte_io.h"
 #include "formats/ogre_binary/chunk_ids.h"
 #include "formats/ogre_binary/ogre_binary.h"
-#include "test_util.h"
+#include "src/base/byte_io.h"
+#include "tests/test_util.h"
 
 namespace meshpress {
 namespace {

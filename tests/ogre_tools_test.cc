@@ -10,10 +10,10 @@
 
 #include <algorithm>
 
-#include "asset_testing.h"
 #include "formats/ogre_binary/ogre_binary.h"
 #include "formats/ogre_binary/versions.h"
-#include "test_util.h"
+#include "tests/asset_testing.h"
+#include "tests/test_util.h"
 
 namespace meshpress {
 namespace {

@@ -10,10 +10,10 @@
 #include <cstring>
 #include <sstream>
 
-#include "asset_testing.h"
 #include "formats/ogre_binary/ogre_binary.h"
-#include "model/vertex_format.h"
-#include "test_util.h"
+#include "src/model/vertex_format.h"
+#include "tests/asset_testing.h"
+#include "tests/test_util.h"
 
 namespace meshpress {
 namespace {

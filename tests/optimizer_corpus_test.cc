@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "formats/registry.h"
-#include "merge/merge.h"
-#include "surface_checker.h"
-#include "test_util.h"
+#include "src/merge/merge.h"
+#include "tests/surface_checker.h"
+#include "tests/test_util.h"
 
 namespace meshpress {
 namespace {

@@ -11,12 +11,12 @@
 #include <functional>
 
 #include "formats/registry.h"
-#include "merge/merge.h"
-#include "merge/triangulate.h"
-#include "records/triangle_records.h"
-#include "sample_meshes.h"
-#include "surface_checker.h"
-#include "test_util.h"
+#include "samples/sample_meshes.h"
+#include "src/merge/merge.h"
+#include "src/merge/triangulate.h"
+#include "src/records/triangle_records.h"
+#include "tests/surface_checker.h"
+#include "tests/test_util.h"
 
 namespace meshpress {
 namespace {

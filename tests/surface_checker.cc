@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The independent exactness checker: its own triangle decoding, a uniform grid for
 // point-to-triangle queries, barycentric attribute interpolation.
-#include "surface_checker.h"
+#include "tests/surface_checker.h"
 
 #include <algorithm>
 #include <array>
@@ -11,7 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "model/vertex_format.h"
+#include "src/model/vertex_format.h"
 
 namespace meshpress::testing {
 namespace {

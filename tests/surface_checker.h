@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "model/asset.h"
+#include "src/model/asset.h"
 
 namespace meshpress::testing {
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Implementation of the test helpers.
-#include "test_util.h"
+#include "tests/test_util.h"
 
 #include <fcntl.h>
 #include <poll.h>

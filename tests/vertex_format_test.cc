@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Property tests of the vertex type table, half conversion and element decode/encode/swap.
-#include "model/vertex_format.h"
+#include "src/model/vertex_format.h"
 
 #include <gtest/gtest.h>
 

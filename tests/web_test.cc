@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Web delivery (.drc, .glb, publish): what other decoders see in our files, cracks, exact
 // plain glTF, the warnings for what the formats cannot carry, bad input.
+#include <draco/compression/decode.h>
+#include <draco/compression/expert_encode.h>
+#include <draco/mesh/mesh.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,21 +16,18 @@
 #include <set>
 #include <sstream>
 
-#include "base/file_io.h"
-#include "diff/diff.h"
-#include "draco/compression/decode.h"
-#include "draco/compression/expert_encode.h"
-#include "draco/mesh/mesh.h"
 #include "formats/draco/draco_mesh.h"
 #include "formats/draco/drc.h"
 #include "formats/gltf/gltf.h"
 #include "formats/ogre_binary/ogre_binary.h"
 #include "formats/publish.h"
 #include "formats/registry.h"
-#include "merge/merge.h"
-#include "model/vertex_format.h"
-#include "sample_meshes.h"
-#include "test_util.h"
+#include "samples/sample_meshes.h"
+#include "src/base/file_io.h"
+#include "src/diff/diff.h"
+#include "src/merge/merge.h"
+#include "src/model/vertex_format.h"
+#include "tests/test_util.h"
 
 namespace meshpress {
 namespace {

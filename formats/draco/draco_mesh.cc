@@ -2,6 +2,15 @@
 // Asset <-> draco::Mesh: the attributes a web mesh has, and an honest list of what it lacks.
 #include "formats/draco/draco_mesh.h"
 
+#include <draco/attributes/attribute_octahedron_transform.h>
+#include <draco/attributes/attribute_quantization_transform.h>
+#include <draco/attributes/geometry_attribute.h>
+#include <draco/attributes/point_attribute.h>
+#include <draco/compression/attributes/normal_compression_utils.h>
+#include <draco/compression/expert_encode.h>
+#include <draco/core/quantization_utils.h>
+#include <draco/mesh/mesh.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -12,17 +21,9 @@
 #include <tuple>
 #include <unordered_map>
 
-#include "base/parallel.h"
-#include "draco/attributes/attribute_octahedron_transform.h"
-#include "draco/attributes/attribute_quantization_transform.h"
-#include "draco/attributes/geometry_attribute.h"
-#include "draco/attributes/point_attribute.h"
-#include "draco/compression/attributes/normal_compression_utils.h"
-#include "draco/compression/expert_encode.h"
-#include "draco/core/quantization_utils.h"
-#include "draco/mesh/mesh.h"
-#include "model/vertex_format.h"
-#include "records/triangle_records.h"
+#include "src/base/parallel.h"
+#include "src/model/vertex_format.h"
+#include "src/records/triangle_records.h"
 
 namespace meshpress::formats::draco_io {
 namespace {

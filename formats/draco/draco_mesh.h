@@ -10,9 +10,9 @@
 #include <string_view>
 #include <vector>
 
-#include "base/diagnostics.h"
-#include "base/status.h"
-#include "model/asset.h"
+#include "src/base/diagnostics.h"
+#include "src/base/status.h"
+#include "src/model/asset.h"
 
 namespace draco {
 class Mesh;

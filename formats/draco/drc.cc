@@ -2,18 +2,18 @@
 // .drc: all submeshes in one Draco mesh with a MATERIAL attribute, on one position grid.
 #include "formats/draco/drc.h"
 
+#include <draco/attributes/geometry_attribute.h>
+#include <draco/attributes/point_attribute.h>
+#include <draco/compression/decode.h>
+#include <draco/compression/encode.h>
+#include <draco/compression/expert_encode.h>
+#include <draco/mesh/mesh.h>
+#include <draco/metadata/geometry_metadata.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
-
-#include "draco/attributes/geometry_attribute.h"
-#include "draco/attributes/point_attribute.h"
-#include "draco/compression/decode.h"
-#include "draco/compression/encode.h"
-#include "draco/compression/expert_encode.h"
-#include "draco/mesh/mesh.h"
-#include "draco/metadata/geometry_metadata.h"
 
 namespace meshpress::formats::drc {
 namespace {

@@ -4,6 +4,14 @@
 // encoded here with draco::ExpertEncoder on one explicit grid for the whole scene: Draco
 // 1.5.5's glTF encoder quantizes each mesh in its own box and has no grid mode ("Grid
 // quantization not implemented yet"), which would open cracks between submeshes.
+#include <draco/compression/decode.h>
+#include <draco/compression/expert_encode.h>
+#include <draco/io/gltf_decoder.h>
+#include <draco/io/gltf_encoder.h>
+#include <draco/material/material.h>
+#include <draco/mesh/mesh.h>
+#include <draco/scene/scene.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -14,13 +22,6 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "draco/compression/decode.h"
-#include "draco/compression/expert_encode.h"
-#include "draco/io/gltf_decoder.h"
-#include "draco/io/gltf_encoder.h"
-#include "draco/material/material.h"
-#include "draco/mesh/mesh.h"
-#include "draco/scene/scene.h"
 #include "formats/gltf/glb_check.h"
 #include "formats/gltf/gltf.h"
 

@@ -12,15 +12,15 @@
 // shapes and the views are checked against the decoded mesh.
 #include "formats/gltf/glb_check.h"
 
+#include <draco/compression/decode.h>
+#include <draco/mesh/mesh.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <vector>
-
-#include "draco/compression/decode.h"
-#include "draco/mesh/mesh.h"
 
 namespace meshpress::formats::gltf {
 namespace {

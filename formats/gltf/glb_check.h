@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <span>
 
-#include "base/status.h"
+#include "src/base/status.h"
 
 namespace meshpress::formats::gltf {
 

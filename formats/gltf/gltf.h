@@ -6,10 +6,10 @@
 #include <span>
 #include <vector>
 
-#include "base/diagnostics.h"
-#include "base/status.h"
 #include "formats/draco/draco_mesh.h"
-#include "model/asset.h"
+#include "src/base/diagnostics.h"
+#include "src/base/status.h"
+#include "src/model/asset.h"
 
 namespace meshpress::formats::gltf {
 

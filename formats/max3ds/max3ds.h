@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "base/diagnostics.h"
-#include "base/status.h"
-#include "model/asset.h"
+#include "src/base/diagnostics.h"
+#include "src/base/status.h"
+#include "src/model/asset.h"
 
 namespace meshpress::formats::max3ds {
 

@@ -13,11 +13,11 @@
 #include <string>
 #include <unordered_map>
 
-#include "base/byte_io.h"
 #include "formats/max3ds/chunk_ids.h"
 #include "formats/max3ds/max3ds.h"
 #include "formats/max3ds/smoothing.h"
-#include "model/vertex_format.h"
+#include "src/base/byte_io.h"
+#include "src/model/vertex_format.h"
 
 namespace meshpress::formats::max3ds {
 namespace {

@@ -4,9 +4,9 @@
 
 #include <map>
 
-#include "base/byte_io.h"
 #include "formats/ogre_binary/chunk_ids.h"
-#include "model/vertex_format.h"
+#include "src/base/byte_io.h"
+#include "src/model/vertex_format.h"
 
 namespace meshpress::formats::ogre_binary {
 

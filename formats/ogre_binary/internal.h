@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "model/asset.h"
+#include "src/model/asset.h"
 
 namespace meshpress::formats::ogre_binary {
 

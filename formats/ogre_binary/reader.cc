@@ -5,12 +5,12 @@
 #include <cstring>
 #include <string>
 
-#include "base/byte_io.h"
 #include "formats/ogre_binary/chunk_ids.h"
 #include "formats/ogre_binary/internal.h"
 #include "formats/ogre_binary/ogre_binary.h"
 #include "formats/ogre_binary/versions.h"
-#include "model/vertex_format.h"
+#include "src/base/byte_io.h"
+#include "src/model/vertex_format.h"
 
 namespace meshpress::formats::ogre_binary {
 namespace {

@@ -6,7 +6,7 @@
 #include <span>
 #include <string_view>
 
-#include "model/asset.h"
+#include "src/model/asset.h"
 
 namespace meshpress::formats::ogre_binary {
 

@@ -9,11 +9,11 @@
 #include <map>
 #include <string>
 
-#include "base/byte_io.h"
 #include "formats/ogre_binary/chunk_ids.h"
 #include "formats/ogre_binary/internal.h"
 #include "formats/ogre_binary/ogre_binary.h"
 #include "formats/ogre_binary/versions.h"
+#include "src/base/byte_io.h"
 
 namespace meshpress::formats::ogre_binary {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "model/vertex_format.h"
+#include "src/model/vertex_format.h"
 
 namespace meshpress::formats::ogre_xml {
 

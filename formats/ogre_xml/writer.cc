@@ -10,7 +10,7 @@
 #include "formats/ogre_xml/dialect.h"
 #include "formats/ogre_xml/ogre_xml.h"
 #include "formats/ogre_xml/text.h"
-#include "model/vertex_format.h"
+#include "src/model/vertex_format.h"
 
 namespace meshpress::formats::ogre_xml {
 namespace {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Small helpers of byte_io.h.
-#include "base/byte_io.h"
+#include "src/base/byte_io.h"
 
 #include <cstdio>
 

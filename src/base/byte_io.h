@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "base/float32.h"
+#include "src/base/float32.h"
 
 namespace meshpress {
 

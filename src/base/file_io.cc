@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // POSIX implementation of file_io.h.
-#include "base/file_io.h"
+#include "src/base/file_io.h"
 
 #include <fcntl.h>
 #include <sys/mman.h>

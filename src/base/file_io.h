@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "base/status.h"
+#include "src/base/status.h"
 
 namespace meshpress {
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // JsonWriter implementation.
-#include "base/json.h"
+#include "src/base/json.h"
 
 #include <charconv>
 #include <cmath>

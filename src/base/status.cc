@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Formatting of Status for people.
-#include "base/status.h"
+#include "src/base/status.h"
 
 namespace meshpress {
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Median-split BVH with nearest-first traversal; point-triangle distance by Voronoi regions
 // (the classic method of Ericson, Real-Time Collision Detection, 5.1.5, written anew here).
-#include "diff/bvh.h"
+#include "src/diff/bvh.h"
 
 #include <algorithm>
 #include <cmath>

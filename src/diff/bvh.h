@@ -7,7 +7,7 @@
 #include <functional>
 #include <vector>
 
-#include "diff/surface.h"
+#include "src/diff/surface.h"
 
 namespace meshpress::diff {
 

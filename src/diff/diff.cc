@@ -2,16 +2,16 @@
 // The diff: structure by walking both Assets, geometry by sampling both surfaces and asking a
 // BVH of the other surface for the closest point (global for the Hausdorff distance, of the
 // same submesh for the material and attribute checks).
-#include "diff/diff.h"
+#include "src/diff/diff.h"
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <unordered_set>
 
-#include "base/parallel.h"
-#include "diff/bvh.h"
-#include "model/vertex_format.h"
+#include "src/base/parallel.h"
+#include "src/diff/bvh.h"
+#include "src/model/vertex_format.h"
 
 namespace meshpress::diff {
 namespace {

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "diff/surface.h"
-#include "model/asset.h"
+#include "src/diff/surface.h"
+#include "src/model/asset.h"
 
 namespace meshpress::diff {
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Orthographic z-buffered triangle rasterizer with two-sided Lambert shading.
-#include "diff/render.h"
+#include "src/diff/render.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "diff/diff.h"
+#include "src/diff/diff.h"
 
 namespace meshpress::diff {
 namespace {

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "diff/surface.h"
+#include "src/diff/surface.h"
 
 namespace meshpress::diff {
 

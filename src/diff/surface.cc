@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Extraction of comparable triangles from an Asset, through the vertex format decoders.
-#include "diff/surface.h"
+#include "src/diff/surface.h"
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <unordered_map>
 
-#include "model/vertex_format.h"
+#include "src/model/vertex_format.h"
 
 namespace meshpress::diff {
 namespace {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "model/asset.h"
+#include "src/model/asset.h"
 
 namespace meshpress::diff {
 

@@ -6,8 +6,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "diff/diff.h"
-#include "diff/surface.h"
+#include "src/diff/diff.h"
+#include "src/diff/surface.h"
 
 namespace meshpress::diff {
 namespace {

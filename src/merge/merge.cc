@@ -8,7 +8,7 @@
 // triangulation; the result is validated exactly (same directed boundary, same orientation,
 // no degenerate triangle, equal area, n + 2h - 2 triangles) or the region keeps its triangles.
 // A failed region pins its vertices, so neighbours are redone until nothing changes.
-#include "merge/merge.h"
+#include "src/merge/merge.h"
 
 #include <algorithm>
 #include <chrono>
@@ -20,11 +20,11 @@
 #include <string_view>
 #include <unordered_set>
 
-#include "base/json.h"
-#include "base/parallel.h"
-#include "merge/triangulate.h"
-#include "model/vertex_format.h"
-#include "records/triangle_records.h"
+#include "src/base/json.h"
+#include "src/base/parallel.h"
+#include "src/merge/triangulate.h"
+#include "src/model/vertex_format.h"
+#include "src/records/triangle_records.h"
 
 namespace meshpress::merge {
 namespace {

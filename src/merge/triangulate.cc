@@ -4,7 +4,7 @@
 // own coordinates with the dominant normal axis dropped, so only predicates are evaluated and
 // Exact_predicates_inexact_constructions_kernel is exact for us: the triangulation never
 // constructs a point (intersecting constraints are refused, not split).
-#include "merge/triangulate.h"
+#include "src/merge/triangulate.h"
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wconversion"

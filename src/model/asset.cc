@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Accessors and statistics of the Asset.
-#include "model/asset.h"
+#include "src/model/asset.h"
 
 #include <utility>
 
-#include "model/vertex_format.h"
+#include "src/model/vertex_format.h"
 
 namespace meshpress::model {
 

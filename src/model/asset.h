@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "base/byte_io.h"
-#include "base/float32.h"
+#include "src/base/byte_io.h"
+#include "src/base/float32.h"
 
 namespace meshpress::model {
 

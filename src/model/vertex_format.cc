@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Type table, half-float conversion and per-element decode/encode/swap of Ogre vertex data.
-#include "model/vertex_format.h"
+#include "src/model/vertex_format.h"
 
 #include <algorithm>
 #include <bit>

@@ -2,7 +2,7 @@
 // Records, groups and regions. Method: weld positions by their exact decoded values, match
 // edges by sorting (position pair, record edge) keys, test each matched pair for the merge
 // conditions, and flood-fill (union-find in exact mode; seed-plane growth with tolerances).
-#include "records/triangle_records.h"
+#include "src/records/triangle_records.h"
 
 #include <algorithm>
 #include <bit>
@@ -13,9 +13,9 @@
 #include <numeric>
 #include <unordered_map>
 
-#include "base/parallel.h"
-#include "merge/triangulate.h"
-#include "model/vertex_format.h"
+#include "src/base/parallel.h"
+#include "src/merge/triangulate.h"
+#include "src/model/vertex_format.h"
 
 namespace meshpress::records {
 namespace {

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "base/status.h"
-#include "model/asset.h"
+#include "src/base/status.h"
+#include "src/model/asset.h"
 
 namespace meshpress::records {
 

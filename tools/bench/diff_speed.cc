@@ -7,8 +7,8 @@
 #include <cstring>
 #include <vector>
 
-#include "diff/diff.h"
-#include "model/vertex_format.h"
+#include "src/diff/diff.h"
+#include "src/model/vertex_format.h"
 
 namespace {
 

@@ -46,14 +46,14 @@
 #include <string>
 #include <vector>
 
-#include "base/diagnostics.h"
-#include "base/file_io.h"
-#include "base/json.h"
-#include "diff/diff.h"
-#include "diff/surface.h"
 #include "formats/registry.h"
-#include "model/asset.h"
-#include "model/vertex_format.h"
+#include "src/base/diagnostics.h"
+#include "src/base/file_io.h"
+#include "src/base/json.h"
+#include "src/diff/diff.h"
+#include "src/diff/surface.h"
+#include "src/model/asset.h"
+#include "src/model/vertex_format.h"
 
 namespace {
 

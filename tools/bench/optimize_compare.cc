@@ -19,11 +19,11 @@
 #include <string>
 #include <vector>
 
-#include "base/file_io.h"
-#include "diff/diff.h"
 #include "formats/registry.h"
-#include "merge/merge.h"
-#include "model/vertex_format.h"
+#include "src/base/file_io.h"
+#include "src/diff/diff.h"
+#include "src/merge/merge.h"
+#include "src/model/vertex_format.h"
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "merge/merge.h"
-#include "sample_meshes.h"
+#include "samples/sample_meshes.h"
+#include "src/merge/merge.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

@@ -7,7 +7,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "base/file_io.h"
+#include "src/base/file_io.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Reading, writing and reporting shared by the meshpress commands.
-#include "cli.h"
+#include "tools/meshpress/cli.h"
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
-#include "base/file_io.h"
 #include "formats/registry.h"
+#include "src/base/file_io.h"
 
 namespace meshpress::cli {
 

@@ -4,10 +4,10 @@
 
 #include <string>
 
-#include "base/diagnostics.h"
-#include "base/status.h"
 #include "formats/format.h"
-#include "model/asset.h"
+#include "src/base/diagnostics.h"
+#include "src/base/status.h"
+#include "src/model/asset.h"
 
 namespace CLI {
 class App;

@@ -2,7 +2,7 @@
 // `meshpress convert IN OUT`: format, version and byte-order conversion without loss.
 #include <CLI/CLI.hpp>
 
-#include "cli.h"
+#include "tools/meshpress/cli.h"
 
 namespace meshpress::cli {
 

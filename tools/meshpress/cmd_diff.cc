@@ -7,11 +7,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "base/file_io.h"
-#include "base/json.h"
-#include "cli.h"
-#include "diff/diff.h"
-#include "diff/render.h"
+#include "src/base/file_io.h"
+#include "src/base/json.h"
+#include "src/diff/diff.h"
+#include "src/diff/render.h"
+#include "tools/meshpress/cli.h"
 
 namespace meshpress::cli {
 namespace {

@@ -3,9 +3,9 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
-#include "base/json.h"
-#include "cli.h"
-#include "model/vertex_format.h"
+#include "src/base/json.h"
+#include "src/model/vertex_format.h"
+#include "tools/meshpress/cli.h"
 
 namespace meshpress::cli {
 namespace {

@@ -4,9 +4,9 @@
 #include <chrono>
 #include <cstdio>
 
-#include "base/file_io.h"
-#include "cli.h"
-#include "merge/merge.h"
+#include "src/base/file_io.h"
+#include "src/merge/merge.h"
+#include "tools/meshpress/cli.h"
 
 namespace meshpress::cli {
 

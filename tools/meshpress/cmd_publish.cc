@@ -4,9 +4,9 @@
 #include <cctype>
 #include <cstdio>
 
-#include "base/file_io.h"
-#include "cli.h"
 #include "formats/publish.h"
+#include "src/base/file_io.h"
+#include "tools/meshpress/cli.h"
 
 namespace meshpress::cli {
 

@@ -4,9 +4,9 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
-#include "base/json.h"
-#include "cli.h"
-#include "records/triangle_records.h"
+#include "src/base/json.h"
+#include "src/records/triangle_records.h"
+#include "tools/meshpress/cli.h"
 
 namespace meshpress::cli {
 

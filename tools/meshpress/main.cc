@@ -3,7 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
-#include "cli.h"
+#include "tools/meshpress/cli.h"
 
 #ifndef MESHPRESS_VERSION
 #define MESHPRESS_VERSION "unknown"
