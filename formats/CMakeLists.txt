@@ -15,7 +15,7 @@ add_library(meshpress_formats
   max3ds/smoothing.cc
   max3ds/writer.cc
   draco/draco_mesh.cc
-  draco/drc.cc
+  drc/drc.cc
   gltf/glb.cc
   gltf/glb_check.cc
   publish.cc

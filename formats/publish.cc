@@ -6,7 +6,7 @@
 #include <map>
 
 #include "formats/draco/draco_mesh.h"
-#include "formats/draco/drc.h"
+#include "formats/drc/drc.h"
 #include "formats/gltf/gltf.h"
 #include "src/base/json.h"
 #include "src/diff/diff.h"

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "formats/draco/drc.h"
+#include "formats/drc/drc.h"
 #include "formats/gltf/gltf.h"
 #include "formats/max3ds/max3ds.h"
 #include "formats/ogre_binary/ogre_binary.h"

@@ -14,14 +14,14 @@ add_library(meshpress_core
   model/vertex_format.cc
   records/triangle_records.cc
   merge/merge.cc
-  merge/triangulate.cc
+  geometry/triangulate.cc
 )
 add_library(meshpress::core ALIAS meshpress_core)
 target_include_directories(meshpress_core PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(meshpress_core PUBLIC Threads::Threads PRIVATE meshpress_warnings)
 
-# CGAL (header-only, with GMP/MPFR) is used by merge/triangulate.cc alone; no public header
+# CGAL (header-only, with GMP/MPFR) is used by geometry/triangulate.cc alone; no public header
 # includes it.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL REQUIRED)
@@ -31,5 +31,5 @@ target_link_libraries(meshpress_core PRIVATE CGAL::CGAL)
 # RelWithDebInfo's -O2 (docs/benchmarks.md, optimizer section); the rest keeps the build
 # type's level. Floating-point results are the same (no fast-math, no FMA contraction on
 # the baseline instruction set).
-set_source_files_properties(records/triangle_records.cc merge/merge.cc merge/triangulate.cc
+set_source_files_properties(records/triangle_records.cc merge/merge.cc geometry/triangulate.cc
   PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo,Release>:-O3>")

@@ -12,8 +12,8 @@
 
 #include "formats/registry.h"
 #include "samples/sample_meshes.h"
+#include "src/geometry/triangulate.h"
 #include "src/merge/merge.h"
-#include "src/merge/triangulate.h"
 #include "src/records/triangle_records.h"
 #include "tests/surface_checker.h"
 #include "tests/test_util.h"
@@ -115,7 +115,7 @@ void ExpectExactSigns(int bits, double scale) {
     const Int128 det2 = static_cast<Int128>(a[0] - c[0]) * (b[1] - c[1]) -
                         static_cast<Int128>(a[1] - c[1]) * (b[0] - c[0]);
     const int o2 =
-        merge::Orient2D({dbl(a[0]), dbl(a[1])}, {dbl(b[0]), dbl(b[1])}, {dbl(c[0]), dbl(c[1])});
+        geometry::Orient2D({dbl(a[0]), dbl(a[1])}, {dbl(b[0]), dbl(b[1])}, {dbl(c[0]), dbl(c[1])});
     ASSERT_EQ(o2, Sign(det2)) << bits << " bits, case " << i;
     zero2 += o2 == 0;
     // 3D: det(b - a, c - a, d - a).
@@ -125,8 +125,8 @@ void ExpectExactSigns(int bits, double scale) {
     const Int128 det3 = u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
                         u[2] * (v[0] * w[1] - v[1] * w[0]);
     const int o3 =
-        merge::Orient3D({dbl(a[0]), dbl(a[1]), dbl(a[2])}, {dbl(b[0]), dbl(b[1]), dbl(b[2])},
-                        {dbl(c[0]), dbl(c[1]), dbl(c[2])}, {dbl(d[0]), dbl(d[1]), dbl(d[2])});
+        geometry::Orient3D({dbl(a[0]), dbl(a[1]), dbl(a[2])}, {dbl(b[0]), dbl(b[1]), dbl(b[2])},
+                           {dbl(c[0]), dbl(c[1]), dbl(c[2])}, {dbl(d[0]), dbl(d[1]), dbl(d[2])});
     ASSERT_EQ(o3, Sign(det3)) << bits << " bits, case " << i;
     zero3 += o3 == 0;
   }
@@ -161,15 +161,15 @@ TEST(Predicates, IntegerEvaluationAgreesWithCgalAtItsLimits) {
     const double s = static_cast<double>(i % 4), t = static_cast<double>((i / 4) % 3);
     for (int k = 0; k < 3; ++k)  // exact: below 2^45
       d[k] = a[k] + s * (b[k] - a[k]) + t * (c[k] - a[k]) + (i % 7 == 0 && k == 1 ? 1 : 0);
-    const int o3 = merge::Orient3D(a, b, c, d);
-    ASSERT_EQ(o3, merge::Orient3DExact(a, b, c, d)) << "case " << i;
+    const int o3 = geometry::Orient3D(a, b, c, d);
+    ASSERT_EQ(o3, geometry::Orient3DExact(a, b, c, d)) << "case " << i;
     zero3 += o3 == 0;
     // 2D: 53-bit integers scaled so that a triple spans 58 to 62 bits.
     const double scale = std::ldexp(1.0, 5 + i % 5);
-    const merge::Point2 p{next(52) * scale, next(52)}, q{next(52) * scale, next(52)};
-    const merge::Point2 r{p.x + s * (q.x - p.x), p.y + s * (q.y - p.y) + (i % 5 == 0 ? 1 : 0)};
-    const int o2 = merge::Orient2D(p, q, r);
-    ASSERT_EQ(o2, merge::Orient2DExact(p, q, r)) << "case " << i;
+    const geometry::Point2 p{next(52) * scale, next(52)}, q{next(52) * scale, next(52)};
+    const geometry::Point2 r{p.x + s * (q.x - p.x), p.y + s * (q.y - p.y) + (i % 5 == 0 ? 1 : 0)};
+    const int o2 = geometry::Orient2D(p, q, r);
+    ASSERT_EQ(o2, geometry::Orient2DExact(p, q, r)) << "case " << i;
     zero2 += o2 == 0;
   }
   EXPECT_GT(zero3, 10000);
@@ -182,8 +182,8 @@ TEST(Predicates, IntegerEvaluationAgreesWithCgalAtItsLimits) {
   for (const std::array<double, 3>& d :
        {std::array<double, 3>{tiny, 64, 0}, std::array<double, 3>{0, 64, tiny},
         std::array<double, 3>{tiny, 64, tiny}}) {
-    EXPECT_EQ(merge::Orient3D(a, b, c, d), merge::Orient3DExact(a, b, c, d));
-    EXPECT_EQ(merge::Orient3D(a, b, c, d) == 0, d[0] == d[2]);
+    EXPECT_EQ(geometry::Orient3D(a, b, c, d), geometry::Orient3DExact(a, b, c, d));
+    EXPECT_EQ(geometry::Orient3D(a, b, c, d) == 0, d[0] == d[2]);
   }
 }
 

@@ -17,7 +17,7 @@
 #include <sstream>
 
 #include "formats/draco/draco_mesh.h"
-#include "formats/draco/drc.h"
+#include "formats/drc/drc.h"
 #include "formats/gltf/gltf.h"
 #include "formats/ogre_binary/ogre_binary.h"
 #include "formats/publish.h"

@@ -22,11 +22,17 @@
 
 #include "src/base/json.h"
 #include "src/base/parallel.h"
-#include "src/merge/triangulate.h"
+#include "src/geometry/triangulate.h"
 #include "src/model/vertex_format.h"
 #include "src/records/triangle_records.h"
 
 namespace meshpress::merge {
+
+using geometry::Orient2D;
+using geometry::Point2;
+using geometry::Project;
+using geometry::TriangulatePolygon;
+using geometry::TriangulationResult;
 namespace {
 
 using Vec3 = std::array<double, 3>;
@@ -193,7 +199,7 @@ void Optimizer::Prepare(RegionWork& w) {
   std::uint32_t seed = w.records[0];
   for (std::uint32_t r : w.records) {
     const TriangleRecord& t = set.records[r];
-    Vec3 n = records::TriangleNormal(P[t.position[0]], P[t.position[1]], P[t.position[2]]);
+    Vec3 n = geometry::TriangleNormal(P[t.position[0]], P[t.position[1]], P[t.position[2]]);
     double l = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
     if (l > best) {
       best = l;
@@ -207,7 +213,7 @@ void Optimizer::Prepare(RegionWork& w) {
     if (options_.exact()) {
       w.deviation = 0;
     } else {
-      Vec3 n = records::TriangleNormal(P[t.position[0]], P[t.position[1]], P[t.position[2]]);
+      Vec3 n = geometry::TriangleNormal(P[t.position[0]], P[t.position[1]], P[t.position[2]]);
       double len = std::sqrt(best);
       const Vec3& a = P[t.position[0]];
       for (std::uint32_t r : w.records)

@@ -14,15 +14,16 @@
 #include <unordered_map>
 
 #include "src/base/parallel.h"
-#include "src/merge/triangulate.h"
+#include "src/geometry/predicates.h"
 #include "src/model/vertex_format.h"
 
 namespace meshpress::records {
 namespace {
 
 using Vec3 = std::array<double, 3>;
-using merge::DominantAxis;
-using merge::Project;
+using geometry::DominantAxis;
+using geometry::Project;
+using geometry::TriangleNormal;
 
 std::uint64_t Mix(std::uint64_t h) {
   h ^= h >> 33;
@@ -446,10 +447,11 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
         rec.axis = static_cast<std::uint8_t>(axis);
         // Orient2D of the projection, its filter first on the products the normal's
         // component along the axis is made of (relative to a: shared with the normal's).
-        const int i = merge::kOtherAxes[axis][0], j = merge::kOtherAxes[axis][1];
+        const int i = geometry::kOtherAxes[axis][0], j = geometry::kOtherAxes[axis][1];
         int sign =
-            merge::Orient2DFilter((b[i] - a[i]) * (c[j] - a[j]), (b[j] - a[j]) * (c[i] - a[i]));
-        if (sign == 0) sign = merge::Orient2D(Project(a, axis), Project(b, axis), Project(c, axis));
+            geometry::Orient2DFilter((b[i] - a[i]) * (c[j] - a[j]), (b[j] - a[j]) * (c[i] - a[i]));
+        if (sign == 0)
+          sign = geometry::Orient2D(Project(a, axis), Project(b, axis), Project(c, axis));
         rec.orientation = static_cast<std::int8_t>(sign);
         valid = rec.orientation != 0;
         valid = valid && g.SkinOf(v[0]) == g.SkinOf(v[1]) && g.SkinOf(v[0]) == g.SkinOf(v[2]);
@@ -474,7 +476,7 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       // A projection in which x is not degenerate: exactly coplanar, y is not either.
       int axis = rx.axis;
       if (exact) {
-        if (merge::Orient3D(p, q, c, d) != 0) return false;
+        if (geometry::Orient3D(p, q, c, d) != 0) return false;
       } else {
         Vec3 nx = TriangleNormal(p, q, c);
         axis = DominantAxis(nx);
@@ -487,12 +489,12 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
       // Same facing: c and d on opposite sides of P->Q in the plane. In a record's own
       // projection the sides are its orientation: (p, q, c) is x's corners rotated, (q, p, d)
       // y's.
-      const int side_c =
-          axis == rx.axis ? rx.orientation
-                          : merge::Orient2D(Project(p, axis), Project(q, axis), Project(c, axis));
-      const int side_d =
-          axis == ry.axis ? -ry.orientation
-                          : merge::Orient2D(Project(p, axis), Project(q, axis), Project(d, axis));
+      const int side_c = axis == rx.axis ? rx.orientation
+                                         : geometry::Orient2D(Project(p, axis), Project(q, axis),
+                                                              Project(c, axis));
+      const int side_d = axis == ry.axis ? -ry.orientation
+                                         : geometry::Orient2D(Project(p, axis), Project(q, axis),
+                                                              Project(d, axis));
       return side_c * side_d < 0;
     };
     // Edge matching: neighbours are pairs of edges, the only two between their ends, in

@@ -147,13 +147,4 @@ std::vector<std::vector<std::uint32_t>> BoundaryLoops(const TriangleRecordSet& s
 std::vector<std::array<std::uint32_t, 3>> SubmeshTriangles(const model::SubMesh& sm,
                                                            const model::Asset& asset);
 
-// The double-precision normal (b - a) x (c - a), not normalised.
-inline std::array<double, 3> TriangleNormal(const std::array<double, 3>& a,
-                                            const std::array<double, 3>& b,
-                                            const std::array<double, 3>& c) {
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
-               w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  return {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-}
-
 }  // namespace meshpress::records

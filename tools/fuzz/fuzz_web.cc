@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <cstdlib>
 
-#include "formats/draco/drc.h"
+#include "formats/drc/drc.h"
 #include "formats/gltf/gltf.h"
 
 namespace {

@@ -4,7 +4,7 @@
 // own coordinates with the dominant normal axis dropped, so only predicates are evaluated and
 // Exact_predicates_inexact_constructions_kernel is exact for us: the triangulation never
 // constructs a point (intersecting constraints are refused, not split).
-#include "src/merge/triangulate.h"
+#include "src/geometry/triangulate.h"
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wconversion"
@@ -23,7 +23,7 @@
 #include <exception>
 #include <vector>
 
-namespace meshpress::merge {
+namespace meshpress::geometry {
 namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -247,4 +247,4 @@ void TriangulatePolygon(const std::vector<Point2>& points,
   }
 }
 
-}  // namespace meshpress::merge
+}  // namespace meshpress::geometry

@@ -1,16 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Exact geometric predicates and the constrained Delaunay triangulation of a polygon with
-// holes: the only part of meshpress that uses CGAL (implemented in triangulate.cc).
+// Exact geometric predicates on doubles: orientation in 2D and 3D, and the projection of a
+// plane onto its dominant axis. Filtered inline; the rare uncertain cases are decided in
+// triangulate.cc, the one translation unit that includes CGAL.
 #pragma once
 
 #include <array>
 #include <cmath>
-#include <cstdint>
-#include <string>
-#include <utility>
-#include <vector>
 
-namespace meshpress::merge {
+namespace meshpress::geometry {
 
 struct Point2 {
   double x = 0, y = 0;
@@ -98,19 +95,13 @@ inline int Orient3D(const std::array<double, 3>& a, const std::array<double, 3>&
   return Orient3DUncertain(a, b, c, d);
 }
 
-// Constrained Delaunay triangulation of the region bounded by `segments` (pairs of indices
-// into `points`): the faces at odd nesting depth (inside the outer loops, outside the holes)
-// are returned counter-clockwise, as indices into `points`. No point is added: constraints
-// that cross, duplicate points and points on a constraint they do not end make it fail with
-// a reason in `error` (and an empty result). Cost O(n log n) expected.
-struct TriangulationResult {
-  bool ok = false;
-  std::string error;
-  std::vector<std::array<std::uint32_t, 3>> triangles;
-};
-// `result` is overwritten (its vectors' storage is reused).
-void TriangulatePolygon(const std::vector<Point2>& points,
-                        const std::vector<std::pair<std::uint32_t, std::uint32_t>>& segments,
-                        TriangulationResult& result);
+// The double-precision normal (b - a) x (c - a), not normalised.
+inline std::array<double, 3> TriangleNormal(const std::array<double, 3>& a,
+                                            const std::array<double, 3>& b,
+                                            const std::array<double, 3>& c) {
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+               w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  return {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+}
 
-}  // namespace meshpress::merge
+}  // namespace meshpress::geometry

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // .drc: all submeshes in one Draco mesh with a MATERIAL attribute, on one position grid.
-#include "formats/draco/drc.h"
+#include "formats/drc/drc.h"
 
 #include <draco/attributes/geometry_attribute.h>
 #include <draco/attributes/point_attribute.h>
