@@ -18,7 +18,7 @@ samples=$(mktemp -d)
 "$(dirname "$bin")/../samples/make_samples" "$samples" >/dev/null
 
 blank_times() {  # file...: the only values that may differ between two runs
-  sed -i -E -e 's/"seconds":[-0-9.e+]+/"seconds":0/g' -e 's/[0-9]+\.[0-9]+ s$/T s/' \
+  sed -i -E -e 's/"seconds": *[-0-9.e+]+/"seconds": 0/g' -e 's/[0-9]+\.[0-9]+ s$/T s/' \
     -e "s#$samples#SAMPLES#g" -e "s#$out#OUT#g" "$@"
 }
 
