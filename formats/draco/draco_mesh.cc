@@ -70,7 +70,8 @@ void WarnAssetLosses(const model::Asset& asset, std::string_view format, Diagnos
   if (asset.animations && !asset.animations->empty()) {
     bool morph = false, pose = false;
     for (const model::Animation& a : *asset.animations)
-      for (const model::AnimationTrack& t : a.tracks) (t.type == 1 ? morph : pose) = true;
+      for (const model::AnimationTrack& t : a.tracks)
+        (t.type == model::kMorphTrack ? morph : pose) = true;
     std::string kinds = morph && pose ? "morph and pose" : morph ? "morph" : "pose";
     diag.Warn("animations", std::to_string(asset.animations->size()) + " " + kinds +
                                 " animation(s) are not written to " + f);

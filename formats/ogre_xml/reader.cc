@@ -1017,7 +1017,7 @@ Status XmlReader::ReadAnimations(const XMLElement* list) {
       const char* type = t->Attribute("type");
       if (type == nullptr || (std::strcmp(type, "morph") != 0 && std::strcmp(type, "pose") != 0))
         return Error(t, "type must be morph or pose");
-      track.type = std::strcmp(type, "pose") == 0 ? 2 : 1;
+      track.type = std::strcmp(type, "pose") == 0 ? model::kPoseTrack : model::kMorphTrack;
       if (ours_) RETURN_IF_ERROR(UIntAs(t, Ns("type").c_str(), track.type, false));
       const model::VertexData* g = asset_.TargetGeometry(track.target);
       const XMLElement* keys = Child(t, "keyframes");
@@ -1026,7 +1026,8 @@ Status XmlReader::ReadAnimations(const XMLElement* list) {
            k = k->NextSiblingElement("keyframe")) {
         model::Keyframe& kf = track.keyframes.emplace_back();
         RETURN_IF_ERROR(Float(k, "time", kf.time));
-        kf.kind = track.type == 2 ? model::kPoseKeyframeChunk : model::kMorphKeyframeChunk;
+        kf.kind = track.type == model::kPoseTrack ? model::kPoseKeyframeChunk
+                                                  : model::kMorphKeyframeChunk;
         if (const char* kind = NsAttr(k, "kind"))
           kf.kind = std::strcmp(kind, "pose") == 0 ? model::kPoseKeyframeChunk
                                                    : model::kMorphKeyframeChunk;

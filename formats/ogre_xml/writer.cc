@@ -874,13 +874,14 @@ void XmlWriter::WriteAnimations(const std::vector<model::Animation>& anims) {
     for (const model::AnimationTrack& track : anim.tracks) {
       Open("track");
       WriteTarget(track.target);
-      AttrRaw("type", track.type == 2 ? "pose" : "morph");
-      if (track.type != 1 && track.type != 2) AttrU("mp:type", track.type);
+      AttrRaw("type", track.type == model::kPoseTrack ? "pose" : "morph");
+      if (track.type != model::kMorphTrack && track.type != model::kPoseTrack)
+        AttrU("mp:type", track.type);
       EndOpen();
       Open("keyframes");
       EndOpen();
       const std::uint16_t natural =
-          track.type == 2 ? model::kPoseKeyframeChunk : model::kMorphKeyframeChunk;
+          track.type == model::kPoseTrack ? model::kPoseKeyframeChunk : model::kMorphKeyframeChunk;
       for (const model::Keyframe& kf : track.keyframes) {
         Open("keyframe");
         AttrF("time", kf.time);

@@ -882,7 +882,7 @@ void Optimizer::Compact() {
     if (asset_.animations)
       for (model::Animation& anim : *asset_.animations)
         for (model::AnimationTrack& track : anim.tracks) {
-          if (track.target != t || track.type != 1) continue;
+          if (track.target != t || track.type != model::kMorphTrack) continue;
           for (model::Keyframe& kf : track.keyframes) {
             if (kf.kind != model::kMorphKeyframeChunk) continue;
             std::size_t stride = kf.includes_normals.value_or(false) ? 6 : 3;

@@ -217,6 +217,12 @@ struct PoseRef {
   bool operator==(const PoseRef&) const = default;
 };
 
+// AnimationTrack::type codes (Ogre's VertexAnimationType).
+enum TrackType : std::uint16_t {
+  kMorphTrack = 1,  // keyframes hold absolute positions of every vertex
+  kPoseTrack = 2,   // keyframes blend poses
+};
+
 inline constexpr std::uint16_t kMorphKeyframeChunk = 0xD111;
 inline constexpr std::uint16_t kPoseKeyframeChunk = 0xD112;
 
@@ -231,7 +237,7 @@ struct Keyframe {
 };
 
 struct AnimationTrack {
-  std::uint16_t type = 0;    // 1 morph, 2 pose
+  std::uint16_t type = 0;    // TrackType code, as stored (other values are kept)
   std::uint16_t target = 0;  // 0 = shared geometry, k = submesh k-1
   std::vector<Keyframe> keyframes;
   bool operator==(const AnimationTrack&) const = default;
@@ -307,9 +313,6 @@ struct Asset {
   // Chunk ids of M_MESH's children in file order, with repeats (0x4000 per submesh...), and
   // the id of each opaque chunk where it stood. Empty means Ogre's writing order.
   std::vector<std::uint16_t> child_order;
-  // Derived data that no longer matches the geometry (set by algorithms that change it).
-  bool bounds_stale = false;
-  bool edge_lists_stale = false;
   bool operator==(const Asset&) const = default;
 
   // The geometry a pose/track target or vertex set refers to: 0 = shared, k = submesh k-1.

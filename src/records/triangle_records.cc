@@ -90,7 +90,7 @@ void MarkMoving(const model::Asset& asset, std::uint16_t target, const model::Ve
   const model::VertexElement* normal = vd.FindElement(model::kNormal);
   for (const model::Animation& anim : *asset.animations)
     for (const model::AnimationTrack& track : anim.tracks) {
-      if (track.target != target || track.type != 1) continue;
+      if (track.target != target || track.type != model::kMorphTrack) continue;
       for (const model::Keyframe& kf : track.keyframes) {
         if (kf.kind != model::kMorphKeyframeChunk) continue;
         std::size_t stride = kf.includes_normals.value_or(false) ? 6 : 3;
