@@ -22,8 +22,8 @@
 #include <unordered_map>
 
 #include "src/base/parallel.h"
+#include "src/model/faces.h"
 #include "src/model/vertex_format.h"
-#include "src/records/triangle_records.h"
 
 namespace meshpress::formats::draco_io {
 namespace {
@@ -46,10 +46,6 @@ std::array<double, 3> Normalized(std::array<double, 3> n, bool& changed) {
   }
   if (std::fabs(len - 1) > 1e-6) changed = true;
   return {n[0] / len, n[1] / len, n[2] / len};
-}
-
-bool IsTriangles(std::uint16_t op) {
-  return op == model::kTriangleList || op == model::kTriangleStrip || op == model::kTriangleFan;
 }
 
 bool IsPackedColour(std::uint16_t type) {
@@ -102,10 +98,10 @@ double DefaultMaxError(const model::Asset& asset) {
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
   for (const model::SubMesh& sm : asset.submeshes) {
     const model::VertexData* g = asset.GeometryOf(sm);
-    if (g == nullptr || !IsTriangles(sm.operation_or_default())) continue;
+    if (g == nullptr || !model::IsTriangleOperation(sm.operation_or_default())) continue;
     const model::VertexElement* pos = g->FindElement(model::kPosition);
     if (pos == nullptr) continue;
-    for (const auto& t : records::SubmeshTriangles(sm, asset))
+    for (const auto& t : model::Faces(sm, asset))
       for (std::uint32_t v : t) {
         const std::uint8_t* p = g->ElementBytes(*pos, v);
         if (p == nullptr) continue;
@@ -137,7 +133,7 @@ Result<std::vector<SubmeshMesh>> ToDracoMeshes(const model::Asset& asset, VOrigi
     const std::string label = "submesh " + std::to_string(si);
     const model::VertexData* g = asset.GeometryOf(sm);
     const std::uint16_t op = sm.operation_or_default();
-    if (!IsTriangles(op)) {
+    if (!model::IsTriangleOperation(op)) {
       not_triangles +=
           (not_triangles.empty() ? "" : ", ") + label + " (" + model::OperationName(op) + ")";
       continue;
@@ -149,7 +145,7 @@ Result<std::vector<SubmeshMesh>> ToDracoMeshes(const model::Asset& asset, VOrigi
     }
     // The vertices the triangles use, in order of first use; references beyond the vertex
     // count (invalid) drop their triangle.
-    std::vector<std::array<std::uint32_t, 3>> tris = records::SubmeshTriangles(sm, asset);
+    std::vector<std::array<std::uint32_t, 3>> tris = model::Faces(sm, asset);
     std::vector<std::uint32_t> remap(g->vertex_count, UINT32_MAX), used;
     std::size_t dropped = 0;
     std::vector<std::array<std::uint32_t, 3>> faces;

@@ -17,6 +17,7 @@
 #include "formats/max3ds/max3ds.h"
 #include "formats/max3ds/smoothing.h"
 #include "src/base/byte_io.h"
+#include "src/model/faces.h"
 #include "src/model/vertex_format.h"
 
 namespace meshpress::formats::max3ds {
@@ -225,8 +226,7 @@ void Writer::AddSubmesh(const model::SubMesh& sm, std::size_t index, ObjectBuild
   const model::VertexData* vd = a_.GeometryOf(sm);
   const model::VertexElement* pos = vd ? vd->FindElement(model::kPosition) : nullptr;
   const std::uint16_t op = sm.operation_or_default();
-  if (pos == nullptr || vd->FindBuffer(pos->source) == nullptr ||
-      (op != model::kTriangleList && op != model::kTriangleStrip && op != model::kTriangleFan)) {
+  if (pos == nullptr || vd->FindBuffer(pos->source) == nullptr || !model::IsTriangleOperation(op)) {
     ++skipped_submeshes_;
     diag_.Warn("submeshes", "submesh " + std::to_string(index) + " skipped: " +
                                 (pos == nullptr ? std::string("it has no positions")
@@ -242,25 +242,14 @@ void Writer::AddSubmesh(const model::SubMesh& sm, std::size_t index, ObjectBuild
   if (nrm == nullptr) ++submeshes_without_normals_;
   if (tex != nullptr) obj.has_uvs = true;
 
-  // Triangles of the submesh as vertex numbers of `vd`.
-  const std::uint64_t n = sm.index.indices.empty() ? vd->vertex_count : sm.index.indices.size();
-  auto at = [&](std::uint64_t i) -> std::uint32_t {
-    return sm.index.indices.empty() ? static_cast<std::uint32_t>(i) : sm.index.indices[i];
-  };
-  std::vector<std::array<std::uint32_t, 3>> tris;
-  if (op == model::kTriangleList) {
-    for (std::uint64_t i = 0; i + 2 < n; i += 3) tris.push_back({at(i), at(i + 1), at(i + 2)});
-  } else {
-    for (std::uint64_t i = 0; i + 2 < n; ++i) {
-      std::array<std::uint32_t, 3> t =
-          op == model::kTriangleFan ? std::array<std::uint32_t, 3>{at(0), at(i + 1), at(i + 2)}
-          : (i % 2 == 0)            ? std::array<std::uint32_t, 3>{at(i), at(i + 1), at(i + 2)}
-                                    : std::array<std::uint32_t, 3>{at(i + 1), at(i), at(i + 2)};
-      if (op == model::kTriangleStrip && (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]))
-        continue;  // strip stitching
-      tris.push_back(t);
-    }
-  }
+  // Triangles of the submesh as vertex numbers of `vd`. A strip's stitching faces (two equal
+  // indices) only join its runs for the GPU; .3ds stores faces, so they are not written. (A
+  // list's or a fan's face with two equal indices is a face of the file, and is written.)
+  std::vector<std::array<std::uint32_t, 3>> tris = model::Faces(sm, a_);
+  if (op == model::kTriangleStrip)
+    std::erase_if(tris, [](const std::array<std::uint32_t, 3>& t) {
+      return t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+    });
   const bool stored_masks = op == model::kTriangleList && sm.smoothing_groups.size() == tris.size();
   const bool stored_flags = op == model::kTriangleList && sm.face_flags.size() == tris.size();
   const std::uint32_t material = material_index_.at(sm.material);

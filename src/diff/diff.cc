@@ -11,6 +11,7 @@
 
 #include "src/base/parallel.h"
 #include "src/diff/bvh.h"
+#include "src/model/faces.h"
 #include "src/model/vertex_format.h"
 
 namespace meshpress::diff {
@@ -39,10 +40,6 @@ std::string Declaration(const model::VertexData* g) {
   return s;
 }
 
-bool Triangles(std::uint16_t op) {
-  return op == model::kTriangleList || op == model::kTriangleStrip || op == model::kTriangleFan;
-}
-
 void CompareStructure(const model::Asset& a, const model::Asset& b, DiffReport& r) {
   auto add = [&](bool significant, std::string what) {
     r.structure.push_back({std::move(what), significant});
@@ -63,8 +60,9 @@ void CompareStructure(const model::Asset& a, const model::Asset& b, DiffReport& 
       add(true, "material of " + n + ": " + quote(x.material) + " vs " + quote(y.material));
     std::uint16_t ox = x.operation_or_default(), oy = y.operation_or_default();
     if (ox != oy)
-      add(Triangles(ox) != Triangles(oy), "operation of " + n + ": " + model::OperationName(ox) +
-                                              " vs " + model::OperationName(oy));
+      add(model::IsTriangleOperation(ox) != model::IsTriangleOperation(oy),
+          "operation of " + n + ": " + model::OperationName(ox) + " vs " +
+              model::OperationName(oy));
     const model::VertexData* gx = a.GeometryOf(x);
     const model::VertexData* gy = b.GeometryOf(y);
     std::uint64_t vx = gx ? gx->vertex_count : 0, vy = gy ? gy->vertex_count : 0;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "src/model/faces.h"
 #include "src/model/vertex_format.h"
 
 namespace meshpress::diff {
@@ -41,10 +42,7 @@ Surface BuildSurface(const model::Asset& asset) {
     SubmeshInfo& info = s.submeshes.emplace_back();
     info.material = sm.material;
     const model::VertexData* g = asset.GeometryOf(sm);
-    const std::uint16_t op = sm.operation_or_default();
-    if (g == nullptr ||
-        (op != model::kTriangleList && op != model::kTriangleStrip && op != model::kTriangleFan))
-      continue;
+    if (g == nullptr || !model::IsTriangleOperation(sm.operation_or_default())) continue;
     const model::VertexElement* pos = g->FindElement(model::kPosition);
     if (pos == nullptr) continue;
     const model::VertexElement* uv = g->FindElement(model::kTexCoord, 0);
@@ -64,19 +62,14 @@ Surface BuildSurface(const model::Asset& asset) {
       }
       if (col) info.colour.push_back(model::DecodeElement(col->type, g->ElementBytes(*col, v)));
     }
-    std::vector<std::uint32_t> corners;
-    if (sm.index.indices.empty()) {
-      corners.resize(g->vertex_count);
-      for (std::uint32_t i = 0; i < g->vertex_count; ++i) corners[i] = i;
-    }
-    const std::vector<std::uint32_t>& idx = sm.index.indices.empty() ? corners : sm.index.indices;
-    auto emit = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t number) {
-      if (a >= g->vertex_count || b >= g->vertex_count || c >= g->vertex_count) return;
+    const std::vector<std::array<std::uint32_t, 3>> faces = model::Faces(sm, asset);
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      const std::array<std::uint32_t, 3>& v = faces[f];
+      if (v[0] >= g->vertex_count || v[1] >= g->vertex_count || v[2] >= g->vertex_count) continue;
       SurfaceTriangle t;
       t.submesh = static_cast<std::uint32_t>(si);
-      t.index = number;
-      t.vertex = {a, b, c};
-      std::uint32_t v[3] = {a, b, c};
+      t.index = static_cast<std::uint32_t>(f);
+      t.vertex = v;
       for (int k = 0; k < 3; ++k) {
         auto d = model::DecodeElement(pos->type, g->ElementBytes(*pos, v[k]));
         t.p[k] = {d[0], d[1], d[2]};
@@ -90,21 +83,6 @@ Surface BuildSurface(const model::Asset& asset) {
       s.area += area;
       ++info.triangles;
       s.triangles.push_back(t);
-    };
-    if (op == model::kTriangleList) {
-      for (std::size_t i = 0; i + 2 < idx.size(); i += 3)
-        emit(idx[i], idx[i + 1], idx[i + 2], static_cast<std::uint32_t>(i / 3));
-    } else if (op == model::kTriangleStrip) {
-      for (std::size_t i = 0; i + 2 < idx.size(); ++i) {
-        if (i % 2 == 0) {
-          emit(idx[i], idx[i + 1], idx[i + 2], static_cast<std::uint32_t>(i));
-        } else {
-          emit(idx[i + 1], idx[i], idx[i + 2], static_cast<std::uint32_t>(i));
-        }
-      }
-    } else {
-      for (std::size_t i = 1; i + 1 < idx.size(); ++i)
-        emit(idx[0], idx[i], idx[i + 1], static_cast<std::uint32_t>(i - 1));
     }
   }
   if (s.triangles.empty()) {

@@ -23,6 +23,7 @@
 #include "src/base/json.h"
 #include "src/base/parallel.h"
 #include "src/geometry/triangulate.h"
+#include "src/model/faces.h"
 #include "src/model/vertex_format.h"
 #include "src/records/triangle_records.h"
 
@@ -617,7 +618,7 @@ Result<MergeReport> Optimizer::Run() {
         report_.submeshes_skipped.push_back({s, set.skip_reason});
       const records::GeometryRecords& g = rec_.geometries[set.target];
       if (!g.present) continue;
-      for (const auto& t : records::SubmeshTriangles(sm, asset_))
+      for (const auto& t : model::Faces(sm, asset_))
         for (std::uint32_t v : t)
           if (v < g.position.size()) ++t_.incident_total[g.position[v]];
       continue;

@@ -277,37 +277,6 @@ void MatchEdgesSorted(std::vector<TriangleRecord>& records, std::size_t position
 
 }  // namespace
 
-std::vector<std::array<std::uint32_t, 3>> SubmeshTriangles(const model::SubMesh& sm,
-                                                           const model::Asset& asset) {
-  std::vector<std::array<std::uint32_t, 3>> out;
-  const model::VertexData* vd = asset.GeometryOf(sm);
-  std::vector<std::uint32_t> seq = sm.index.indices;
-  if (seq.empty() && vd) {
-    seq.resize(vd->vertex_count);
-    std::iota(seq.begin(), seq.end(), 0u);
-  }
-  switch (sm.operation_or_default()) {
-    case model::kTriangleList:
-      for (std::size_t i = 0; i + 2 < seq.size(); i += 3)
-        out.push_back({seq[i], seq[i + 1], seq[i + 2]});
-      break;
-    case model::kTriangleStrip:
-      for (std::size_t i = 0; i + 2 < seq.size(); ++i) {
-        if (i % 2 == 0)
-          out.push_back({seq[i], seq[i + 1], seq[i + 2]});
-        else
-          out.push_back({seq[i + 1], seq[i], seq[i + 2]});
-      }
-      break;
-    case model::kTriangleFan:
-      for (std::size_t i = 1; i + 1 < seq.size(); ++i) out.push_back({seq[0], seq[i], seq[i + 1]});
-      break;
-    default:
-      break;
-  }
-  return out;
-}
-
 Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions& options) {
   AssetRecords out;
   std::size_t all_vertices = 0;

@@ -142,9 +142,4 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
 std::vector<std::vector<std::uint32_t>> BoundaryLoops(const TriangleRecordSet& set,
                                                       std::uint32_t region);
 
-// Faces of a submesh as index triples: lists, strips (alternating winding) and fans,
-// indexed or not. Empty for points and lines.
-std::vector<std::array<std::uint32_t, 3>> SubmeshTriangles(const model::SubMesh& sm,
-                                                           const model::Asset& asset);
-
 }  // namespace meshpress::records
