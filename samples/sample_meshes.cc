@@ -7,6 +7,7 @@
 #include <cstring>
 #include <map>
 
+#include "src/model/bounds.h"
 #include "src/model/vertex_format.h"
 
 namespace meshpress::samples {
@@ -61,27 +62,7 @@ void MeshBuilder::Finish(model::Asset& asset, const std::string& material) {
 }
 
 void FinishAsset(model::Asset& asset) {
-  float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  double radius = 0;
-  for (const model::SubMesh& sm : asset.submeshes) {
-    const model::VertexData* vd = asset.GeometryOf(sm);
-    const model::VertexElement* pos = vd ? vd->FindElement(model::kPosition) : nullptr;
-    if (pos == nullptr) continue;
-    for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
-      std::array<double, 4> p = model::DecodeElement(pos->type, vd->ElementBytes(*pos, v));
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], static_cast<float>(p[k]));
-        hi[k] = std::max(hi[k], static_cast<float>(p[k]));
-      }
-      radius = std::max(radius, std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]));
-    }
-  }
-  model::Bounds& b = asset.bounds.emplace();
-  for (int k = 0; k < 3; ++k) {
-    b.min[k] = lo[k];
-    b.max[k] = hi[k];
-  }
-  b.radius = static_cast<float>(radius);
+  asset.bounds = model::ComputeBounds(asset, model::BoundsArithmetic::kDouble);
   auto& names = asset.submesh_names.emplace();
   for (std::size_t i = 0; i < asset.submeshes.size(); ++i)
     names.push_back({static_cast<std::uint16_t>(i), "part" + std::to_string(i)});

@@ -11,6 +11,7 @@ add_library(meshpress_core
   diff/surface.cc
   diff/vertex_deviation.cc
   model/asset.cc
+  model/bounds.cc
   model/faces.cc
   model/vertex_format.cc
   records/triangle_records.cc

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Unit tests of the model's geometry vocabulary.
+// Unit tests of the model's geometry vocabulary: faces, bounds and vertex removal.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -9,6 +9,7 @@
 #include <limits>
 #include <vector>
 
+#include "src/model/bounds.h"
 #include "src/model/faces.h"
 #include "src/model/vertex_format.h"
 
@@ -106,6 +107,61 @@ TEST(Faces, KeepReferencesBeyondTheVertexCountForTheCallerToJudge) {
   EXPECT_EQ(Faces(a.submeshes[0], a), (Faces3{{0, 1, 7}}));
   a.submeshes[0].index.indices.clear();  // and without indices nothing is drawn
   EXPECT_TRUE(Faces(a.submeshes[0], a).empty());
+}
+
+// --- bounds ---------------------------------------------------------------------------------
+
+TEST(ComputeBounds, IsTheBoxOfEveryVertexOfEveryGeometryAndTheRadiusFromTheOrigin) {
+  Asset a;
+  a.shared_geometry = Positions({{1, -2, 3}, {-4, 5, 0.5f}});
+  SubMesh own;
+  own.geometry = Positions({{0, 0, -6}});  // unused by any face: still counted
+  a.submeshes.push_back(own);
+  for (BoundsArithmetic rule : {BoundsArithmetic::kOgreFloat, BoundsArithmetic::kDouble}) {
+    std::optional<Bounds> b = ComputeBounds(a, rule);
+    ASSERT_TRUE(b.has_value());
+    EXPECT_EQ(*b, (Bounds{{-4.0f, -2.0f, -6.0f}, {1.0f, 5.0f, 3.0f}, std::sqrt(41.25f)}));
+  }
+}
+
+TEST(ComputeBounds, RoundsAsTheRuleSays) {
+  // A point whose squared distance rounds differently in float and in double (found by
+  // search); the box is the same under both rules.
+  Asset a;
+  a.shared_geometry = Positions({{-0x1.91964p+2f, -0x1.1ef2dp+1f, -0x1.8b5d5p+1f}});
+  Bounds f = *ComputeBounds(a, BoundsArithmetic::kOgreFloat);
+  const Bounds d = *ComputeBounds(a, BoundsArithmetic::kDouble);
+  EXPECT_EQ(f.radius, Float32(0x1.d60996p+2f));
+  EXPECT_EQ(d.radius, Float32(0x1.d60994p+2f));
+  f.radius = d.radius;
+  EXPECT_EQ(f, d);
+}
+
+TEST(ComputeBounds, IsAbsentWithoutPositionsAndPassesOverNaN) {
+  Asset a;
+  EXPECT_FALSE(ComputeBounds(a, BoundsArithmetic::kDouble).has_value());
+  a.shared_geometry = Positions({});
+  EXPECT_FALSE(ComputeBounds(a, BoundsArithmetic::kOgreFloat).has_value());
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  a.shared_geometry = Positions({{nan, nan, 2}, {1, nan, -1}});
+  for (BoundsArithmetic rule : {BoundsArithmetic::kOgreFloat, BoundsArithmetic::kDouble}) {
+    Bounds b = *ComputeBounds(a, rule);
+    // x from the one number; y has none: 0, as for an empty mesh; the NaN squares pass.
+    EXPECT_EQ(b, (Bounds{{1.0f, 0.0f, -1.0f}, {1.0f, 0.0f, 2.0f}, 0.0f}));
+  }
+}
+
+TEST(BoxOf, TriangleCornersCoverOnlyWhatTheFacesUse) {
+  Asset a =
+      SharedAsset(5, {Indexed(kTriangleList, {1, 2, 3, 9, 9, 9}), Indexed(kPointList, {0, 4})});
+  PositionBox box = BoxOf(a, BoundsArithmetic::kDouble, BoundsPoints::kTriangleCorners);
+  EXPECT_EQ(box.count(), 3u);  // the corners beyond the vertex count add nothing
+  EXPECT_EQ(box.lo(), (std::array<double, 3>{1, 10, 100}));
+  EXPECT_EQ(box.hi(), (std::array<double, 3>{3, 30, 300}));
+  PositionBox all = BoxOf(a, BoundsArithmetic::kDouble);
+  EXPECT_EQ(all.lo(), (std::array<double, 3>{0, 0, 0}));
+  EXPECT_EQ(all.hi(), (std::array<double, 3>{4, 40, 400}));
+  EXPECT_EQ(all.radius2(), 4.0 * 4 + 40.0 * 40 + 400.0 * 400);
 }
 
 }  // namespace

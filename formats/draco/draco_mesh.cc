@@ -22,6 +22,7 @@
 #include <unordered_map>
 
 #include "src/base/parallel.h"
+#include "src/model/bounds.h"
 #include "src/model/faces.h"
 #include "src/model/vertex_format.h"
 
@@ -95,24 +96,11 @@ void WarnAssetLosses(const model::Asset& asset, std::string_view format, Diagnos
 double GridSpacing(double max_error) { return 2.0 * max_error / std::sqrt(3.0) * (1 - 1e-5); }
 
 double DefaultMaxError(const model::Asset& asset) {
-  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  for (const model::SubMesh& sm : asset.submeshes) {
-    const model::VertexData* g = asset.GeometryOf(sm);
-    if (g == nullptr || !model::IsTriangleOperation(sm.operation_or_default())) continue;
-    const model::VertexElement* pos = g->FindElement(model::kPosition);
-    if (pos == nullptr) continue;
-    for (const auto& t : model::Faces(sm, asset))
-      for (std::uint32_t v : t) {
-        const std::uint8_t* p = g->ElementBytes(*pos, v);
-        if (p == nullptr) continue;
-        auto x = model::DecodeElement(pos->type, p);
-        for (int k = 0; k < 3; ++k) {
-          lo[k] = std::min(lo[k], x[k]);
-          hi[k] = std::max(hi[k], x[k]);
-        }
-      }
-  }
-  if (!(lo[0] <= hi[0])) return 0;
+  const model::PositionBox box =
+      model::BoxOf(asset, model::BoundsArithmetic::kDouble, model::BoundsPoints::kTriangleCorners);
+  const std::array<double, 3>& lo = box.lo();
+  const std::array<double, 3>& hi = box.hi();
+  if (!(lo[0] <= hi[0])) return 0;  // no corner (with a number)
   const double d = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
   return 1e-4 * d;
 }
@@ -774,32 +762,6 @@ std::string DegenerateMessage(std::uint64_t faces) {
 void AddSubmeshName(model::Asset& asset, std::uint16_t index, std::string name) {
   if (!asset.submesh_names) asset.submesh_names.emplace();
   asset.submesh_names->push_back({index, std::move(name)});
-}
-
-void ComputeBounds(model::Asset& asset) {
-  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  double r2 = 0;
-  auto visit = [&](const model::VertexData& g) {
-    const model::VertexElement* pos = g.FindElement(model::kPosition);
-    if (pos == nullptr) return;
-    for (std::uint32_t v = 0; v < g.vertex_count; ++v) {
-      auto p = model::DecodeElement(pos->type, g.ElementBytes(*pos, v));
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], p[k]);
-        hi[k] = std::max(hi[k], p[k]);
-      }
-      r2 = std::max(r2, p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-    }
-  };
-  if (asset.shared_geometry) visit(*asset.shared_geometry);
-  for (const model::SubMesh& sm : asset.submeshes)
-    if (sm.geometry) visit(*sm.geometry);
-  model::Bounds& b = asset.bounds.emplace();
-  for (int k = 0; k < 3; ++k) {
-    b.min[k] = static_cast<float>(lo[k] <= hi[k] ? lo[k] : 0);
-    b.max[k] = static_cast<float>(lo[k] <= hi[k] ? hi[k] : 0);
-  }
-  b.radius = static_cast<float>(std::sqrt(r2));
 }
 
 }  // namespace meshpress::formats::draco_io

@@ -113,7 +113,5 @@ std::string DegenerateMessage(std::uint64_t faces);
 
 // Appends a submesh name entry to `asset` (creating the name table).
 void AddSubmeshName(model::Asset& asset, std::uint16_t index, std::string name);
-// Bounds of every geometry's positions, as Ogre stores them (min, max, radius).
-void ComputeBounds(model::Asset& asset);
 
 }  // namespace meshpress::formats::draco_io

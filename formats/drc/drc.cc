@@ -15,6 +15,8 @@
 #include <cstring>
 #include <map>
 
+#include "src/model/bounds.h"
+
 namespace meshpress::formats::drc {
 namespace {
 
@@ -251,7 +253,8 @@ Result<model::Asset> Read(std::span<const std::uint8_t> bytes, Diagnostics& diag
     if (metadata && metadata->GetEntryString(MetaKey(value, "name"), &name))
       draco_io::AddSubmeshName(asset, static_cast<std::uint16_t>(asset.submeshes.size() - 1), name);
   }
-  draco_io::ComputeBounds(asset);
+  asset.bounds =
+      model::ComputeBounds(asset, model::BoundsArithmetic::kDouble).value_or(model::Bounds{});
   return asset;
 }
 

@@ -24,6 +24,7 @@
 
 #include "formats/gltf/glb_check.h"
 #include "formats/gltf/gltf.h"
+#include "src/model/bounds.h"
 
 namespace meshpress::formats::gltf {
 namespace {
@@ -470,7 +471,8 @@ Result<model::Asset> Read(std::span<const std::uint8_t> bytes, Diagnostics& diag
   };
   for (int r = 0; r < scene.NumRootNodes(); ++r)
     RETURN_IF_ERROR(visit(scene.GetRootNodeIndex(r), Eigen::Matrix4d::Identity()));
-  draco_io::ComputeBounds(asset);
+  asset.bounds =
+      model::ComputeBounds(asset, model::BoundsArithmetic::kDouble).value_or(model::Bounds{});
   return asset;
 }
 

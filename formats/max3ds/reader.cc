@@ -16,6 +16,7 @@
 #include "formats/max3ds/max3ds.h"
 #include "formats/max3ds/smoothing.h"
 #include "src/base/byte_io.h"
+#include "src/model/bounds.h"
 #include "src/model/vertex_format.h"
 
 namespace meshpress::formats::max3ds {
@@ -276,25 +277,8 @@ Result<Asset> Reader::Run() {
   for (MeshData& mesh : meshes_) BuildObject(mesh, asset);
 
   // Bounds from the positions, so that an Ogre mesh written from this asset is valid.
-  model::Bounds& b = asset.bounds.emplace();
-  bool any = false;
-  double radius = 0;
-  for (const model::SubMesh& sm : asset.submeshes) {
-    const model::VertexData& vd = *sm.geometry;
-    const model::VertexElement* pos = vd.FindElement(model::kPosition);
-    for (std::uint32_t v = 0; v < vd.vertex_count; ++v) {
-      std::array<double, 4> p = model::DecodeElement(pos->type, vd.ElementBytes(*pos, v));
-      for (int k = 0; k < 3; ++k) {
-        const float f = static_cast<float>(p[k]);
-        if (!any || f < b.min[k]) b.min[k] = f;
-        if (!any || f > b.max[k]) b.max[k] = f;
-      }
-      any = true;
-      const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-      if (r > radius) radius = r;
-    }
-  }
-  b.radius = static_cast<float>(radius);
+  asset.bounds =
+      model::ComputeBounds(asset, model::BoundsArithmetic::kDouble).value_or(model::Bounds{});
 
   if (master_scale_ && *master_scale_ != 1.0f && *master_scale_ != 0.0f)
     Loss("master_scale", "MASTER_SCALE " + std::to_string(*master_scale_) +

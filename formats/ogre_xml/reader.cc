@@ -18,6 +18,7 @@
 #include "formats/ogre_xml/dialect.h"
 #include "formats/ogre_xml/ogre_xml.h"
 #include "formats/ogre_xml/text.h"
+#include "src/model/bounds.h"
 #include "src/model/vertex_format.h"
 
 namespace meshpress::formats::ogre_xml {
@@ -151,7 +152,6 @@ class XmlReader {
   Status ReadTarget(const XMLElement* e, std::uint16_t& target) const;
   Status ReadExtras(const XMLElement* root);
   Status CheckIndices(const XMLElement* e, const model::SubMesh& sm) const;
-  void ComputeBounds();
 
   std::span<const std::uint8_t> bytes_;
   XmlReadOptions options_;
@@ -427,45 +427,14 @@ Result<model::Asset> XmlReader::Run() {
   // Whole-document parsing rejects malformed XML anywhere, also in a <faces> or
   // <vertexbuffer> the reader does not visit (fuzz_ogre_xml found a second <faces>).
   RETURN_IF_ERROR(ParseUnreadChunks());
-  if (!ours_ || !NsChild(root, "bounds")) ComputeBounds();
-  return std::move(asset_);
-}
-
-// What OgreXMLConverter writes for a document without our bounds: the box of all positions
-// and the largest distance from the origin, no padding, in float arithmetic.
-void XmlReader::ComputeBounds() {
-  float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  float max_sq = 0;
-  bool any = false;
-  auto add = [&](const model::VertexData& vd) {
-    const VertexElement* pos = vd.FindElement(model::kPosition);
-    if (pos == nullptr) return;
-    for (std::uint32_t v = 0; v < vd.vertex_count; ++v) {
-      const std::uint8_t* p = vd.ElementBytes(*pos, v);
-      if (p == nullptr) return;
-      std::array<double, 4> d = model::DecodeElement(pos->type, p);
-      float x = static_cast<float>(d[0]), y = static_cast<float>(d[1]),
-            z = static_cast<float>(d[2]);
-      lo[0] = std::min(lo[0], x);
-      lo[1] = std::min(lo[1], y);
-      lo[2] = std::min(lo[2], z);
-      hi[0] = std::max(hi[0], x);
-      hi[1] = std::max(hi[1], y);
-      hi[2] = std::max(hi[2], z);
-      max_sq = std::max(max_sq, x * x + y * y + z * z);
-      any = true;
-    }
-  };
-  if (asset_.shared_geometry) add(*asset_.shared_geometry);
-  for (const model::SubMesh& sm : asset_.submeshes)
-    if (sm.geometry) add(*sm.geometry);
-  if (!any) return;
-  model::Bounds& b = asset_.bounds.emplace();
-  for (int k = 0; k < 3; ++k) {
-    b.min[k] = lo[k];
-    b.max[k] = hi[k];
+  // A document without our bounds gets what OgreXMLConverter writes: the box of all
+  // positions and the largest distance from the origin, no padding, in float arithmetic.
+  if (!ours_ || !NsChild(root, "bounds")) {
+    std::optional<model::Bounds> b =
+        model::ComputeBounds(asset_, model::BoundsArithmetic::kOgreFloat);
+    if (b) asset_.bounds = b;  // (none without positions)
   }
-  b.radius = std::sqrt(max_sq);
+  return std::move(asset_);
 }
 
 Status XmlReader::ReadGeometry(const XMLElement* g, model::VertexData& vd) {
