@@ -12,6 +12,7 @@ add_library(meshpress_core
   diff/vertex_deviation.cc
   model/asset.cc
   model/bounds.cc
+  model/compact.cc
   model/faces.cc
   model/vertex_format.cc
   records/triangle_records.cc
@@ -29,9 +30,9 @@ set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL REQUIRED)
 target_link_libraries(meshpress_core PRIVATE CGAL::CGAL)
 
-# The optimizer's loops (records, merge, the triangulation) run 2-8% faster at -O3 than at
-# RelWithDebInfo's -O2 (docs/benchmarks.md, optimizer section); the rest keeps the build
-# type's level. Floating-point results are the same (no fast-math, no FMA contraction on
-# the baseline instruction set).
+# The optimizer's loops (records, merge, the triangulation, the vertex removal it ends with)
+# run 2-8% faster at -O3 than at RelWithDebInfo's -O2 (docs/benchmarks.md, optimizer section);
+# the rest keeps the build type's level. Floating-point results are the same (no fast-math,
+# no FMA contraction on the baseline instruction set).
 set_source_files_properties(records/triangle_records.cc merge/merge.cc geometry/triangulate.cc
-  PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo,Release>:-O3>")
+  model/compact.cc PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo,Release>:-O3>")

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "src/model/bounds.h"
+#include "src/model/compact.h"
 #include "src/model/faces.h"
 #include "src/model/vertex_format.h"
 
@@ -162,6 +163,149 @@ TEST(BoxOf, TriangleCornersCoverOnlyWhatTheFacesUse) {
   EXPECT_EQ(all.lo(), (std::array<double, 3>{0, 0, 0}));
   EXPECT_EQ(all.hi(), (std::array<double, 3>{4, 40, 400}));
   EXPECT_EQ(all.radius2(), 4.0 * 4 + 40.0 * 40 + 400.0 * 400);
+}
+
+// --- vertex removal -------------------------------------------------------------------------
+
+std::vector<std::uint8_t> KeepAllBut(std::uint32_t n, std::vector<std::uint32_t> removed) {
+  std::vector<std::uint8_t> keep(n, 1);
+  for (std::uint32_t v : removed) keep[v] = 0;
+  return keep;
+}
+
+TEST(RemoveVertices, CompactsTheBuffersAndRenumbersTheIndicesOfEverySubmeshUsingThem) {
+  Asset a = SharedAsset(6, {Indexed(kTriangleList, {0, 2, 4}), Indexed(kTriangleStrip, {4, 5, 2})});
+  a.shared_geometry = Numbered(6, /*extra=*/3);
+  SubMesh own;  // its own geometry: not touched
+  own.geometry = Numbered(4);
+  own.index.indices = {0, 1, 3};
+  a.submeshes.push_back(own);
+  const Asset before = a;
+  RemovedVertices r = RemoveVertices(a, GeometryId::Shared(), KeepAllBut(6, {1, 3}));
+  EXPECT_EQ(r.removed, 2u);
+  EXPECT_FALSE(r.lod_dropped);
+  ASSERT_EQ(a.shared_geometry->vertex_count, 4u);
+  EXPECT_EQ(a.submeshes[0].index.indices, (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_EQ(a.submeshes[1].index.indices, (std::vector<std::uint32_t>{2, 3, 1}));
+  EXPECT_EQ(a.submeshes[2], before.submeshes[2]);
+  // Every index still names the vertex it named (positions say which).
+  for (std::size_t s = 0; s < 2; ++s)
+    for (std::size_t i = 0; i < 3; ++i)
+      EXPECT_EQ(VertexAt(*a.shared_geometry, a.submeshes[s].index.indices[i]),
+                before.submeshes[s].index.indices[i]);
+  // The bytes after the vertices follow them.
+  const std::vector<std::uint8_t>& data = a.shared_geometry->buffers[0].data;
+  ASSERT_EQ(data.size(), 4u * 12 + 3);
+  EXPECT_EQ((std::vector<std::uint8_t>(data.end() - 3, data.end())),
+            (std::vector<std::uint8_t>{0, 1, 2}));
+}
+
+TEST(RemoveVertices, RemapsBoneAssignmentsPosesAndMorphKeyframesAndDropsThoseOfRemovedVertices) {
+  Asset a;
+  SubMesh sm;
+  sm.geometry = Numbered(4);
+  sm.index.indices = {0, 2, 3};
+  sm.bone_assignments = {{0, 1, 0.5f}, {1, 2, 1.0f}, {3, 3, 0.25f}, {9, 4, 1.0f}};
+  a.submeshes = {sm, sm};
+  Pose pose;
+  pose.target = 1;  // submesh 0's geometry
+  pose.vertices = {{1, {1, 1, 1}, {}}, {3, {3, 3, 3}, {}}};
+  Pose other = pose;
+  other.target = 2;  // submesh 1's: not touched
+  a.poses = {pose, other};
+  Animation anim;
+  AnimationTrack morph;
+  morph.type = kMorphTrack;
+  morph.target = 1;
+  Keyframe kf;
+  for (int v = 0; v < 4; ++v)
+    for (int k = 0; k < 3; ++k) kf.morph.push_back(static_cast<float>(10 * v + k));
+  Keyframe malformed;  // not one entry per vertex: left as read
+  malformed.morph = {1, 2, 3};
+  morph.keyframes = {kf, malformed};
+  AnimationTrack pose_track;
+  pose_track.type = kPoseTrack;
+  pose_track.target = 1;
+  Keyframe pk;
+  pk.kind = kPoseKeyframeChunk;
+  pk.pose_refs = {{0, 1.0f}};
+  pose_track.keyframes = {pk};
+  anim.tracks = {morph, pose_track};
+  a.animations = {anim};
+
+  RemoveVertices(a, GeometryId::OfSubmesh(0), KeepAllBut(4, {1}));
+  EXPECT_EQ(a.submeshes[0].index.indices, (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_EQ(a.submeshes[0].bone_assignments,
+            (std::vector<BoneAssignment>{{0, 1, 0.5f}, {2, 3, 0.25f}, {9, 4, 1.0f}}));
+  EXPECT_EQ(a.submeshes[1], sm);
+  EXPECT_EQ((*a.poses)[0].vertices, (std::vector<PoseVertex>{{2, {3, 3, 3}, {}}}));
+  EXPECT_EQ((*a.poses)[1], other);
+  const AnimationTrack& t = (*a.animations)[0].tracks[0];
+  EXPECT_EQ(t.keyframes[0].morph, (std::vector<Float32>{0, 1, 2, 20, 21, 22, 30, 31, 32}));
+  EXPECT_EQ(t.keyframes[1], malformed);
+  EXPECT_EQ((*a.animations)[0].tracks[1], pose_track);
+}
+
+TEST(RemoveVertices, RemapsGeneratedLodListsOfTheSubmeshesUsingTheGeometry) {
+  Asset a = SharedAsset(5, {Indexed(kTriangleList, {0, 2, 4}), Indexed(kTriangleList, {0, 2, 4})});
+  SubMesh own;
+  own.geometry = Numbered(5);
+  own.index.indices = {1, 3, 4};
+  a.submeshes.push_back(own);
+  Lod& lod = a.lod.emplace();
+  LodLevel level;
+  level.submeshes.resize(3);
+  level.submeshes[0].buffer.indices = {4, 2, 0};
+  level.submeshes[1].buffer.indices = {2, 4, 0};
+  level.submeshes[2].buffer.indices = {1, 3, 4};  // the other geometry's vertex 1: not touched
+  LodLevel manual;
+  manual.manual = true;
+  manual.manual_mesh_name = "far.mesh";
+  lod.levels = {level, manual};
+  lod.num_levels = 3;
+
+  RemovedVertices r = RemoveVertices(a, GeometryId::Shared(), KeepAllBut(5, {1, 3}));
+  EXPECT_FALSE(r.lod_dropped);
+  ASSERT_TRUE(a.lod.has_value());
+  EXPECT_EQ(a.lod->levels[0].submeshes[0].buffer.indices, (std::vector<std::uint32_t>{2, 1, 0}));
+  EXPECT_EQ(a.lod->levels[0].submeshes[1].buffer.indices, (std::vector<std::uint32_t>{1, 2, 0}));
+  EXPECT_EQ(a.lod->levels[0].submeshes[2].buffer.indices, (std::vector<std::uint32_t>{1, 3, 4}));
+  EXPECT_EQ(a.lod->levels[1], manual);
+}
+
+TEST(RemoveVertices, DropsTheLodWhenALevelUsesARemovedVertexAndTheEdgeLists) {
+  Asset a = SharedAsset(4, {Indexed(kTriangleList, {0, 2, 3})});
+  a.lod.emplace().levels.emplace_back().submeshes.emplace_back().buffer.indices = {0, 1, 3};
+  a.edge_lists.emplace().emplace_back();
+  RemovedVertices r = RemoveVertices(a, GeometryId::Shared(), KeepAllBut(4, {1}));
+  EXPECT_TRUE(r.lod_dropped);
+  EXPECT_TRUE(r.edge_lists_dropped);
+  EXPECT_FALSE(a.lod.has_value());
+  EXPECT_FALSE(a.edge_lists.has_value());
+}
+
+TEST(RemoveVertices, ChangesNothingWhenEveryVertexIsKept) {
+  Asset a = SharedAsset(3, {Indexed(kTriangleList, {0, 1, 2})});
+  a.edge_lists.emplace().emplace_back();
+  a.lod.emplace().levels.emplace_back().submeshes.emplace_back().buffer.indices = {0, 1, 2};
+  const Asset before = a;
+  RemovedVertices r = RemoveVertices(a, GeometryId::Shared(), KeepAllBut(3, {}));
+  EXPECT_EQ(r.removed, 0u);
+  EXPECT_EQ(a, before);
+}
+
+TEST(GeometryId, NumbersTheSharedGeometryZeroAndSubmeshKAsKPlusOne) {
+  EXPECT_EQ(GeometryId::Shared(), GeometryId(0));
+  EXPECT_TRUE(GeometryId::Shared().shared());
+  EXPECT_EQ(GeometryId::OfSubmesh(2).value(), 3);
+  EXPECT_EQ(GeometryId::OfSubmesh(2).submesh(), 2u);
+  SubMesh sm;
+  EXPECT_EQ(GeometryId::AddressedBy(sm, 4), GeometryId::OfSubmesh(4));
+  sm.use_shared_vertices = true;
+  EXPECT_EQ(GeometryId::AddressedBy(sm, 4), GeometryId::Shared());
+  Asset a = SharedAsset(2, {sm});
+  EXPECT_EQ(a.Geometry(GeometryId::Shared()), &*a.shared_geometry);
+  EXPECT_EQ(a.Geometry(GeometryId::OfSubmesh(0)), nullptr);
 }
 
 }  // namespace

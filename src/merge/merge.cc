@@ -23,6 +23,8 @@
 #include "src/base/json.h"
 #include "src/base/parallel.h"
 #include "src/geometry/triangulate.h"
+#include "src/model/bounds.h"
+#include "src/model/compact.h"
 #include "src/model/faces.h"
 #include "src/model/vertex_format.h"
 #include "src/records/triangle_records.h"
@@ -66,7 +68,10 @@ struct RegionWork {
   int sign = 1;                      // orientation of the region's triangles in the projection
   std::size_t first = 0, count = 0;  // positions in the pools
   std::size_t first_boundary = 0, boundary_count = 0;  // directed boundary edges
-  std::int64_t chi = 0;
+  // V - E + F of the region's triangles: 1 - h for a region with h holes. A triangulation of
+  // V vertices, B of them on the boundary (as many as boundary edges), has 2V - B - 2(1 - h)
+  // triangles (3F = 2E - B), that is n + 2h - 2 with every vertex on the boundary (LowerBound).
+  std::int64_t euler_characteristic = 0;
   double deviation = 0;
   bool failed = false;
   std::string reason;
@@ -298,8 +303,8 @@ void Optimizer::Prepare(RegionWork& w) {
   const std::size_t edges =
       interior / 2 +
       static_cast<std::size_t>(std::unique(t_.keys.begin(), t_.keys.end()) - t_.keys.begin());
-  w.chi = static_cast<std::int64_t>(w.count) - static_cast<std::int64_t>(edges) +
-          static_cast<std::int64_t>(w.records.size());
+  w.euler_characteristic = static_cast<std::int64_t>(w.count) - static_cast<std::int64_t>(edges) +
+                           static_cast<std::int64_t>(w.records.size());
   // The affine-attribute check, for regions with a vertex that could go (inside, or straight
   // on the boundary): the others are at their lower bound already (every vertex a corner of
   // the boundary), and whether they fail changes nothing for their neighbours, whose shared
@@ -486,9 +491,11 @@ std::uint64_t Optimizer::LowerBound(const RegionWork& w, std::uint64_t* signatur
     }
   }
   if (signature) *signature = removed ? sig : 0;
+  // Removing vertices keeps the region's topology, so its Euler characteristic: the V
+  // vertices and B boundary edges that stay need 2V - B - 2(V - E + F) triangles.
   std::int64_t v = static_cast<std::int64_t>(w.count - removed);
   std::int64_t b = static_cast<std::int64_t>(w.boundary_count - removed_boundary);
-  return static_cast<std::uint64_t>(2 * v - b - 2 * w.chi);
+  return static_cast<std::uint64_t>(2 * v - b - 2 * w.euler_characteristic);
 }
 
 void Optimizer::Triangulate(RegionWork& w, TriangulateScratch& s) {
@@ -776,47 +783,29 @@ void Optimizer::Apply() {
   }
 }
 
-// Removes the vertices the merge left unused (those unused before stay) and remaps every
-// reference: indices, bone assignments, poses, morph keyframes, generated LOD levels.
+// Removes the vertices the merge left unused (those unused before stay), with every reference
+// to them (model::RemoveVertices), and recomputes the bounds when that shrank them.
 void Optimizer::Compact() {
-  // Bounds of the welded positions that some vertex still has (every position of a
-  // geometry the records cover is one of them).
+  // Welded positions that some vertex still has (every position of a geometry the records
+  // cover is one of them), and those of removed vertices.
   std::vector<std::uint8_t> alive(rec_.positions.size(), 0);
-  auto box = [&](double lo[3], double hi[3], double& radius) {
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = INFINITY;
-      hi[k] = -INFINITY;
-    }
-    radius = 0;
-    for (std::size_t i = 0; i < rec_.positions.size(); ++i) {
-      if (!alive[i]) continue;
-      const Vec3& p = rec_.positions[i];
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], p[k]);
-        hi[k] = std::max(hi[k], p[k]);
-      }
-      radius = std::max(radius, p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-    }
-  };
-  std::vector<std::uint32_t> gone;  // positions of removed vertices
-  bool drop_lod = false;
+  std::vector<std::uint32_t> gone;
+  bool lod_dropped = false;
   for (std::size_t t = 0; t <= asset_.submeshes.size(); ++t) {
-    model::VertexData* vd =
-        t == 0 ? (asset_.shared_geometry ? &*asset_.shared_geometry : nullptr)
-               : (asset_.submeshes[t - 1].geometry && !asset_.submeshes[t - 1].use_shared_vertices
-                      ? &*asset_.submeshes[t - 1].geometry
-                      : nullptr);
-    if (!vd || !rec_.geometries[t].present) continue;
+    const model::GeometryId geometry(static_cast<std::uint16_t>(t));
+    const model::VertexData* vd = asset_.Geometry(geometry);
+    // (A submesh's own geometry is not what its indices address when it uses the shared one.)
+    if (!vd || !rec_.geometries[t].present ||
+        (!geometry.shared() && asset_.submeshes[geometry.submesh()].use_shared_vertices))
+      continue;
     // A vertex goes when it lost every use: it was a corner of a triangle Apply replaced (of
     // a merged region; every other triangle is kept as it was) and no triangle uses it now.
-    std::vector<std::uint8_t> may_go(vd->vertex_count, 0), used_after(vd->vertex_count, 0);
-    std::vector<model::SubMesh*> users;
-    for (std::uint32_t s = 0; s < asset_.submeshes.size(); ++s) {
-      model::SubMesh& sm = asset_.submeshes[s];
-      if ((t == 0) != sm.use_shared_vertices || (t != 0 && s + 1 != t)) continue;
-      users.push_back(&sm);
+    std::vector<std::uint8_t> may_go(vd->vertex_count, 0), keep(vd->vertex_count, 0);
+    for (std::size_t s = 0; s < asset_.submeshes.size(); ++s) {
+      const model::SubMesh& sm = asset_.submeshes[s];
+      if (model::GeometryId::AddressedBy(sm, s) != geometry) continue;
       for (std::uint32_t v : sm.index.indices)
-        if (v < vd->vertex_count) used_after[v] = 1;
+        if (v < vd->vertex_count) keep[v] = 1;
     }
     for (const RegionWork& w : work_) {
       if (!w.has_result || w.failed || rec_.submeshes[w.submesh].target != t) continue;
@@ -825,121 +814,41 @@ void Optimizer::Compact() {
         for (std::size_t i = 3 * std::size_t{r}; i < 3 * std::size_t{r} + 3; ++i)
           if (before[i] < vd->vertex_count) may_go[before[i]] = 1;
     }
-    std::vector<std::uint32_t> remap(vd->vertex_count);
-    std::uint32_t kept = 0;
     gone.reserve(gone.size() + vd->vertex_count);  // (reserved pages are not touched)
     const std::vector<std::uint32_t>& position = rec_.geometries[t].position;
     for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
-      if (may_go[v] && !used_after[v]) {
-        remap[v] = 0xFFFFFFFFu;
+      if (may_go[v] && !keep[v]) {
         gone.push_back(position[v]);
       } else {
-        remap[v] = kept++;
+        keep[v] = 1;
         alive[position[v]] = 1;
       }
     }
-    if (kept == vd->vertex_count) continue;
-    // In place: kept vertices only move down (remap[v] <= v), bytes beyond the vertices (if
-    // any) follow them as stored.
-    for (model::VertexBuffer& b : vd->buffers) {
-      std::uint8_t* data = b.data.data();
-      const std::size_t size = b.vertex_size;
-      // Runs of kept vertices move together.
-      for (std::uint32_t v = 0; v < vd->vertex_count;) {
-        if (remap[v] == 0xFFFFFFFFu || remap[v] == v) {
-          ++v;
-          continue;
-        }
-        std::uint32_t end = v + 1;
-        while (end < vd->vertex_count && remap[end] == remap[end - 1] + 1) ++end;
-        std::memmove(data + std::size_t{remap[v]} * size, data + std::size_t{v} * size,
-                     std::size_t{end - v} * size);
-        v = end;
-      }
-      const std::size_t tail = b.data.size() - std::size_t{vd->vertex_count} * size;
-      std::memmove(data + std::size_t{kept} * size, data + std::size_t{vd->vertex_count} * size,
-                   tail);
-      b.data.resize(std::size_t{kept} * size + tail);
-    }
-    const std::uint32_t old_count = vd->vertex_count;
-    vd->vertex_count = kept;
-    auto map = [&](std::uint32_t v) { return v < old_count ? remap[v] : v; };
-    for (model::SubMesh* sm : users)
-      for (std::uint32_t& v : sm->index.indices) v = map(v);
-    std::vector<model::BoneAssignment>& bas =
-        t == 0 ? asset_.shared_bone_assignments : asset_.submeshes[t - 1].bone_assignments;
-    std::vector<model::BoneAssignment> nb;
-    for (model::BoneAssignment ba : bas) {
-      std::uint32_t m = map(ba.vertex);
-      if (m == 0xFFFFFFFFu) continue;
-      ba.vertex = m;
-      nb.push_back(ba);
-    }
-    bas = std::move(nb);
-    if (asset_.poses)
-      for (model::Pose& pose : *asset_.poses)
-        if (pose.target == t)
-          for (model::PoseVertex& pv : pose.vertices) pv.index = map(pv.index);  // never removed
-    if (asset_.animations)
-      for (model::Animation& anim : *asset_.animations)
-        for (model::AnimationTrack& track : anim.tracks) {
-          if (track.target != t || track.type != model::kMorphTrack) continue;
-          for (model::Keyframe& kf : track.keyframes) {
-            if (kf.kind != model::kMorphKeyframeChunk) continue;
-            std::size_t stride = kf.includes_normals.value_or(false) ? 6 : 3;
-            if (kf.morph.size() != stride * old_count) continue;
-            std::vector<Float32> m;
-            m.reserve(stride * kept);
-            for (std::uint32_t v = 0; v < old_count; ++v)
-              if (remap[v] != 0xFFFFFFFFu)
-                m.insert(m.end(), kf.morph.begin() + static_cast<std::ptrdiff_t>(stride * v),
-                         kf.morph.begin() + static_cast<std::ptrdiff_t>(stride * (v + 1)));
-            kf.morph = std::move(m);
-          }
-        }
-    if (asset_.lod)
-      for (model::LodLevel& level : asset_.lod->levels) {
-        if (level.manual) continue;
-        for (std::size_t s = 0; s < level.submeshes.size() && s < asset_.submeshes.size(); ++s) {
-          const model::SubMesh& sm = asset_.submeshes[s];
-          if ((t == 0) != sm.use_shared_vertices || (t != 0 && s + 1 != t)) continue;
-          for (std::uint32_t& v : level.submeshes[s].buffer.indices) {
-            v = map(v);
-            if (v == 0xFFFFFFFFu) drop_lod = true;
-          }
-        }
-      }
+    lod_dropped = model::RemoveVertices(asset_, geometry, keep).lod_dropped || lod_dropped;
   }
-  if (drop_lod) {
-    asset_.lod.reset();
+  if (lod_dropped)
     diag_.Warn("lod", "generated LOD levels dropped: they used vertices the optimizer removed");
-  }
   // Only a position no vertex keeps can shrink the bounds, and only one that attains them
   // (every other position is kept by some vertex). Usually there is none: the merge keeps
-  // every region's corners.
+  // every region's corners. (The records computed the box of all positions.)
   std::erase_if(gone, [&](std::uint32_t p) { return alive[p] != 0; });
-  if (gone.empty()) return;
-  // (The records computed the box of all positions.)
-  const double lo0[3] = {rec_.lo[0], rec_.lo[1], rec_.lo[2]},
-               hi0[3] = {rec_.hi[0], rec_.hi[1], rec_.hi[2]}, r0 = rec_.radius2;
   bool shrinks = false;
   for (std::uint32_t p : gone) {
     const Vec3& q = rec_.positions[p];
-    for (int k = 0; k < 3; ++k) shrinks = shrinks || q[k] == lo0[k] || q[k] == hi0[k];
-    shrinks = shrinks || q[0] * q[0] + q[1] * q[1] + q[2] * q[2] == r0;
+    for (int k = 0; k < 3; ++k) shrinks = shrinks || q[k] == rec_.lo[k] || q[k] == rec_.hi[k];
+    shrinks = shrinks || q[0] * q[0] + q[1] * q[1] + q[2] * q[2] == rec_.radius2;
   }
-  double lo1[3] = {lo0[0], lo0[1], lo0[2]}, hi1[3] = {hi0[0], hi0[1], hi0[2]}, r1 = r0;
-  if (shrinks) box(lo1, hi1, r1);
-  bool same = std::sqrt(r0) == std::sqrt(r1);
-  for (int k = 0; k < 3; ++k) same = same && lo0[k] == lo1[k] && hi0[k] == hi1[k];
-  if (asset_.bounds && !same) {
-    for (int k = 0; k < 3; ++k) {
-      asset_.bounds->min[k] = static_cast<float>(lo1[k]);
-      asset_.bounds->max[k] = static_cast<float>(hi1[k]);
-    }
-    asset_.bounds->radius = static_cast<float>(std::sqrt(r1));
-    diag_.Note("bounds", "bounds recomputed from the optimized vertices");
-  }
+  if (!shrinks || !asset_.bounds) return;
+  // (Of the welded positions, which hold +0 for -0: a box of the asset's vertices could
+  // differ from the records' in the sign of a zero.)
+  model::PositionBox box(model::BoundsArithmetic::kDouble);
+  for (std::size_t i = 0; i < rec_.positions.size(); ++i)
+    if (alive[i]) box.Add(rec_.positions[i][0], rec_.positions[i][1], rec_.positions[i][2]);
+  bool same = std::sqrt(rec_.radius2) == std::sqrt(box.radius2());
+  for (int k = 0; k < 3; ++k) same = same && rec_.lo[k] == box.lo()[k] && rec_.hi[k] == box.hi()[k];
+  if (same) return;
+  asset_.bounds = box.ToBounds();
+  diag_.Note("bounds", "bounds recomputed from the optimized vertices");
 }
 
 }  // namespace

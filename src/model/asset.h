@@ -4,9 +4,11 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "src/base/byte_io.h"
@@ -107,6 +109,29 @@ struct SubMesh {
   std::uint16_t operation_or_default() const { return operation.value_or(kTriangleList); }
 };
 
+// A geometry of the asset, numbered as the files number pose and track targets: 0 is the
+// shared geometry, k the own geometry of submesh k-1.
+class GeometryId {
+ public:
+  constexpr GeometryId() = default;  // the shared geometry
+  constexpr explicit GeometryId(std::uint16_t value) : value_(value) {}
+  static constexpr GeometryId Shared() { return GeometryId(); }
+  static constexpr GeometryId OfSubmesh(std::size_t s) {
+    return GeometryId(static_cast<std::uint16_t>(s + 1));
+  }
+  // The geometry whose vertices the indices of `sm`, submesh `s`, address.
+  static constexpr GeometryId AddressedBy(const SubMesh& sm, std::size_t s) {
+    return sm.use_shared_vertices ? Shared() : OfSubmesh(s);
+  }
+  constexpr std::uint16_t value() const { return value_; }
+  constexpr bool shared() const { return value_ == 0; }
+  constexpr std::size_t submesh() const { return value_ - 1u; }  // when !shared()
+  friend constexpr bool operator==(GeometryId, GeometryId) = default;
+
+ private:
+  std::uint16_t value_ = 0;
+};
+
 // --- level of detail ------------------------------------------------------------------------
 
 // Which of the three on-disk LOD layouts (ogre-mesh-format.md 3.9) the data came from.
@@ -205,10 +230,12 @@ struct PoseVertex {
 
 struct Pose {
   std::string name;
-  std::uint16_t target = 0;              // 0 = shared geometry, k = submesh k-1
+  std::uint16_t target = 0;              // as stored; see geometry()
   std::optional<bool> includes_normals;  // absent before v1.8
   std::vector<PoseVertex> vertices;
   bool operator==(const Pose&) const = default;
+
+  GeometryId geometry() const { return GeometryId(target); }
 };
 
 struct PoseRef {
@@ -238,9 +265,11 @@ struct Keyframe {
 
 struct AnimationTrack {
   std::uint16_t type = 0;    // TrackType code, as stored (other values are kept)
-  std::uint16_t target = 0;  // 0 = shared geometry, k = submesh k-1
+  std::uint16_t target = 0;  // as stored; see geometry()
   std::vector<Keyframe> keyframes;
   bool operator==(const AnimationTrack&) const = default;
+
+  GeometryId geometry() const { return GeometryId(target); }
 };
 
 struct AnimationBaseInfo {
@@ -315,8 +344,13 @@ struct Asset {
   std::vector<std::uint16_t> child_order;
   bool operator==(const Asset&) const = default;
 
-  // The geometry a pose/track target or vertex set refers to: 0 = shared, k = submesh k-1.
+  // The geometry a pose/track target or vertex set refers to: 0 = shared, k = submesh k-1
+  // (a submesh's own geometry even when its indices address the shared one); nullptr if absent.
   const VertexData* TargetGeometry(std::uint16_t target) const;
+  const VertexData* Geometry(GeometryId id) const { return TargetGeometry(id.value()); }
+  VertexData* Geometry(GeometryId id) {
+    return const_cast<VertexData*>(std::as_const(*this).Geometry(id));
+  }
   // The geometry a submesh's indices address.
   const VertexData* GeometryOf(const SubMesh& sm) const {
     return sm.use_shared_vertices ? (shared_geometry ? &*shared_geometry : nullptr)
