@@ -2,43 +2,46 @@
 cmake_minimum_required(VERSION 3.25)
 project(meshpress VERSION 0.1.0 LANGUAGES CXX)
 
+# A parent project may set our options as plain variables before add_subdirectory.
+cmake_policy(SET CMP0077 NEW)
+
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE)
+# The build type is the parent's business when meshpress is a subproject.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
 option(MESHPRESS_WERROR "Treat warnings as errors" OFF)
 option(MESHPRESS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MESHPRESS_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
-option(MESHPRESS_TESTS "Build the tests" ON)
-option(MESHPRESS_BENCH "Build the benchmark helpers (tools/bench)" ON)
-
-# Warnings for our own targets (third-party headers are included as SYSTEM).
-add_library(meshpress_warnings INTERFACE)
-target_compile_options(meshpress_warnings INTERFACE
-  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
-  $<$<BOOL:${MESHPRESS_WERROR}>:-Werror>)
-
-if(MESHPRESS_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
-endif()
-if(MESHPRESS_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+option(MESHPRESS_TOOLS "Build the meshpress command-line tool" ${PROJECT_IS_TOP_LEVEL})
+option(MESHPRESS_TESTS "Build the tests (they need the tool)" ${PROJECT_IS_TOP_LEVEL})
+option(MESHPRESS_BENCH "Build the benchmark helpers (tools/bench)" ${PROJECT_IS_TOP_LEVEL})
+if(MESHPRESS_TESTS AND NOT MESHPRESS_TOOLS)
+  message(FATAL_ERROR "MESHPRESS_TESTS needs MESHPRESS_TOOLS: the tests run the tool")
 endif()
 
-find_package(CLI11 REQUIRED)
+include(cmake/warnings.cmake)
+include(cmake/dependencies.cmake)
+include(cmake/layers.cmake)
 
+# The libraries, bottom up (meshpress_layer in cmake/layers.cmake). The pipeline layer
+# (tools/pipeline) is a library too: it is added here, before tools/, whatever
+# MESHPRESS_TOOLS says.
 add_subdirectory(src)
 add_subdirectory(formats)
-add_subdirectory(tools)
-add_subdirectory(samples)
+# add_subdirectory(tools/pipeline)
+if(MESHPRESS_TOOLS OR MESHPRESS_FUZZ OR MESHPRESS_BENCH)
+  add_subdirectory(tools)
+endif()
+# The sample meshes: for the README's quick start, the tests and the benchmarks.
+if(PROJECT_IS_TOP_LEVEL OR MESHPRESS_TESTS OR MESHPRESS_BENCH)
+  add_subdirectory(samples)
+endif()
 if(MESHPRESS_TESTS)
   enable_testing()
-  find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()

@@ -1,31 +1,41 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# meshpress::core: base, model, records, merge (and later diff). Knows no file format.
-add_library(meshpress_core
-  base/byte_io.cc
-  base/file_io.cc
-  base/json.cc
-  base/status.cc
-  diff/bvh.cc
-  diff/diff.cc
-  diff/render.cc
-  diff/surface.cc
-  diff/vertex_deviation.cc
-  model/asset.cc
-  model/vertex_format.cc
-  records/triangle_records.cc
-  merge/merge.cc
-  merge/triangulate.cc
-)
-add_library(meshpress::core ALIAS meshpress_core)
-target_include_directories(meshpress_core PUBLIC ${PROJECT_SOURCE_DIR})
-find_package(Threads REQUIRED)
-target_link_libraries(meshpress_core PUBLIC Threads::Threads PRIVATE meshpress_warnings)
+# The format-free layers of the library, bottom up; each links only the layers below it.
+meshpress_layer(base FOLDERS src/base
+  SOURCES
+    base/byte_io.cc
+    base/file_io.cc
+    base/json.cc
+    base/status.cc)
+target_link_libraries(meshpress_base PUBLIC Threads::Threads)
 
-# CGAL (header-only, with GMP/MPFR) is used by merge/triangulate.cc alone; no public header
-# includes it.
-set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
-find_package(CGAL REQUIRED)
-target_link_libraries(meshpress_core PRIVATE CGAL::CGAL)
+meshpress_layer(model FOLDERS src/model DEPENDS base
+  SOURCES
+    model/asset.cc
+    model/vertex_format.cc)
+
+# The exact predicates and the CGAL triangulation move here from merge/ (with CGAL and the
+# -O3 of triangulate.cc below); optimize and diff then add geometry to their DEPENDS.
+# meshpress_layer(geometry FOLDERS src/geometry DEPENDS base
+#   SOURCES
+#     geometry/triangulate.cc)
+
+meshpress_layer(optimize FOLDERS src/records src/merge DEPENDS model base
+  SOURCES
+    records/triangle_records.cc
+    merge/merge.cc
+    merge/triangulate.cc)
+# CGAL (header-only, with GMP) is used by merge/triangulate.cc alone; no public header
+# includes it, so only GMP's link reaches the users of the library.
+target_link_libraries(meshpress_optimize PRIVATE $<BUILD_INTERFACE:CGAL::CGAL>
+  PkgConfig::MESHPRESS_GMP)
+
+meshpress_layer(diff FOLDERS src/diff DEPENDS model base
+  SOURCES
+    diff/bvh.cc
+    diff/diff.cc
+    diff/render.cc
+    diff/surface.cc
+    diff/vertex_deviation.cc)
 
 # The optimizer's loops (records, merge, the triangulation) run 2-8% faster at -O3 than at
 # RelWithDebInfo's -O2 (docs/benchmarks.md, optimizer section); the rest keeps the build

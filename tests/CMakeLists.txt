@@ -9,8 +9,8 @@ target_include_directories(meshpress_test_util PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(meshpress_test_util PRIVATE
   MESHPRESS_SHARED_DIR="${MESHPRESS_SHARED_DIR}"
   MESHPRESS_BINARY="$<TARGET_FILE:meshpress>")
-target_link_libraries(meshpress_test_util PUBLIC meshpress::core meshpress::formats
-  GTest::gtest PRIVATE meshpress_warnings)
+target_link_libraries(meshpress_test_util PUBLIC meshpress::meshpress GTest::gtest
+  PRIVATE meshpress::warnings meshpress::sanitize)
 
 # meshpress_test(name [COST n] sources...): COST orders a clean tree's first `ctest -j` run
 # (higher first; later runs use the measured times), so that the long tests of the slow
@@ -21,7 +21,8 @@ function(meshpress_test name)
     set(ARG_COST 0)
   endif()
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE meshpress_test_util meshpress_warnings GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE meshpress_test_util meshpress::warnings
+    meshpress::sanitize GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900 COST ${ARG_COST})
 endfunction()
 
@@ -34,24 +35,19 @@ add_dependencies(cli_tests meshpress)
 meshpress_test(ogre_tools_tests ogre_tools_test.cc)
 meshpress_test(ogre_xml_tests ogre_xml_test.cc)
 add_dependencies(ogre_xml_tests meshpress)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 meshpress_test(diff_tests COST 20 diff_test.cc)
 target_link_libraries(diff_tests PRIVATE meshpress_samples PkgConfig::STB)
 add_dependencies(diff_tests meshpress)
 
-# .3ds: lib3ds (Debian's lib3ds-dev) only as a test oracle, in its own process.
-find_library(LIB3DS_LIBRARY NAMES 3ds)
-find_path(LIB3DS_INCLUDE_DIR lib3ds/file.h)
+# .3ds: lib3ds (cmake/dependencies.cmake) only as a test oracle, in its own process.
 set(MESHPRESS_LIB3DS_ORACLE "")
 if(LIB3DS_LIBRARY AND LIB3DS_INCLUDE_DIR)
   enable_language(C)
   add_executable(lib3ds_oracle lib3ds_oracle.c)
   target_include_directories(lib3ds_oracle SYSTEM PRIVATE ${LIB3DS_INCLUDE_DIR})
+  # An oracle of a foreign library: not instrumented by the sanitizer builds (it does not
+  # link meshpress::sanitize).
   target_link_libraries(lib3ds_oracle PRIVATE ${LIB3DS_LIBRARY})
-  # An oracle of a foreign library: not instrumented by the sanitizer builds.
-  target_compile_options(lib3ds_oracle PRIVATE -fno-sanitize=all)
-  target_link_options(lib3ds_oracle PRIVATE -fno-sanitize=all)
   set(MESHPRESS_LIB3DS_ORACLE "$<TARGET_FILE:lib3ds_oracle>")
 else()
   message(WARNING "lib3ds not found (tools/install-deps.sh installs lib3ds-dev): the lib3ds "
@@ -69,10 +65,9 @@ meshpress_test(optimizer_tests COST 30 optimizer_test.cc optimizer_corpus_test.c
 target_link_libraries(optimizer_tests PRIVATE meshpress_samples)
 # Web delivery: .drc/.glb, publish; draco_decoder, assimp and draco_transcoder as clients.
 meshpress_test(web_tests COST 50 web_test.cc)
-# The Draco encoder test calls Draco directly (its imported targets are per directory).
-find_package(draco REQUIRED)
-find_package(Eigen3 REQUIRED NO_MODULE)
-target_link_libraries(web_tests PRIVATE meshpress_samples draco::draco Eigen3::Eigen)
+# The Draco encoder test calls Draco directly, and reads the glTF JSON.
+target_link_libraries(web_tests PRIVATE meshpress_samples draco::draco Eigen3::Eigen
+  nlohmann_json::nlohmann_json)
 add_dependencies(web_tests meshpress)
 
 add_subdirectory(browser)

@@ -2,7 +2,8 @@
 # libFuzzer targets (configure with CXX=clang++ -DMESHPRESS_FUZZ=ON). Run by tools/check.sh.
 function(meshpress_fuzzer name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE meshpress::formats meshpress::core meshpress_warnings)
+  target_link_libraries(${name} PRIVATE meshpress::formats meshpress::warnings
+    meshpress::sanitize)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 
