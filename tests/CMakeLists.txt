@@ -70,4 +70,14 @@ target_link_libraries(web_tests PRIVATE meshpress_samples draco::draco Eigen3::E
   nlohmann_json::nlohmann_json)
 add_dependencies(web_tests meshpress)
 
+# The installed package: a program of its own, built with find_package(meshpress) and with
+# pkg-config against `cmake --install` into a temporary prefix, optimizes a mesh to .glb.
+# Not in the sanitizer and fuzzer builds, whose libraries need the instrumentation's runtime.
+if(MESHPRESS_INSTALL AND NOT MESHPRESS_SANITIZE AND NOT MESHPRESS_FUZZ)
+  add_test(NAME package
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh ${PROJECT_BINARY_DIR}
+      ${MESHPRESS_SHARED_DIR}/corpus/ogre/models_column.mesh)
+  set_tests_properties(package PROPERTIES ENVIRONMENT "CXX=${CMAKE_CXX_COMPILER}" TIMEOUT 300)
+endif()
+
 add_subdirectory(browser)
