@@ -32,6 +32,7 @@ endif()
 
 if(MESHPRESS_TESTS)
   find_package(GTest REQUIRED)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)  # tools/check_includes.py
   # .3ds: lib3ds (Debian's lib3ds-dev) only as a test oracle, in its own process.
   find_library(LIB3DS_LIBRARY NAMES 3ds)
   find_path(LIB3DS_INCLUDE_DIR lib3ds/file.h)

@@ -70,6 +70,14 @@ target_link_libraries(web_tests PRIVATE meshpress_samples draco::draco Eigen3::E
   nlohmann_json::nlohmann_json)
 add_dependencies(web_tests meshpress)
 
+# The layer table (tools/check_includes.py): the tree passes, and a wrong include planted
+# into a copy of it is named.
+add_test(NAME include_check
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_includes.py ${PROJECT_SOURCE_DIR})
+add_test(NAME include_check_catches
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_includes_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(include_check_catches PROPERTIES ENVIRONMENT "PYTHON=${Python3_EXECUTABLE}")
+
 # The installed package: a program of its own, built with find_package(meshpress) and with
 # pkg-config against `cmake --install` into a temporary prefix, optimizes a mesh to .glb.
 # Not in the sanitizer and fuzzer builds, whose libraries need the instrumentation's runtime.

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The whole test suite, as CI runs it (.ci/run calls this): installs the dependencies, builds
-# with -Werror, runs the tests, runs them again under ASan+UBSan, runs every libFuzzer target
-# for 60 s (two at a time), and checks the formatting.
+# with -Werror, checks the includes against the layer table, runs the tests, runs them again
+# under ASan+UBSan, runs every libFuzzer target for 60 s (two at a time), and checks the
+# formatting.
 #   tools/check.sh            everything
-#   tools/check.sh --quick    dependencies, plain build and tests only
+#   tools/check.sh --quick    dependencies, plain build, includes and tests only
 set -euo pipefail
 cd "$(dirname "$0")/.."
 quick=0
@@ -20,6 +21,9 @@ tools/install-deps.sh
 step "build (RelWithDebInfo, -Werror)"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMESHPRESS_WERROR=ON >/dev/null
 cmake --build build -j "$jobs"
+
+step "includes (the layer table)"
+python3 tools/check_includes.py
 
 step "tests"
 ctest --test-dir build --output-on-failure -j "$jobs"
