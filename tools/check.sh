@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The whole test suite, as CI runs it (.ci/run calls this): installs the dependencies, builds
-# with -Werror, checks the includes against the layer table, runs the tests, runs them again
-# under ASan+UBSan, runs every libFuzzer target for 60 s (two at a time), and checks the
-# formatting.
+# with -Werror, checks the includes against the layer table, runs the tests (with the
+# installed package's), runs them again under ASan+UBSan, runs every libFuzzer target for
+# 60 s (two at a time), and checks the formatting. The builds are CMakePresets.json's.
 #   tools/check.sh            everything
 #   tools/check.sh --quick    dependencies, plain build, includes and tests only
 set -euo pipefail
@@ -19,14 +19,14 @@ step "dependencies"
 tools/install-deps.sh
 
 step "build (RelWithDebInfo, -Werror)"
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMESHPRESS_WERROR=ON >/dev/null
-cmake --build build -j "$jobs"
+cmake --preset default >/dev/null
+cmake --build --preset default -j "$jobs"
 
 step "includes (the layer table)"
 python3 tools/check_includes.py
 
 step "tests"
-ctest --test-dir build --output-on-failure -j "$jobs"
+ctest --preset default -j "$jobs"
 ((quick)) && exit 0
 
 step "format"
@@ -34,18 +34,15 @@ mapfile -t sources < <(git ls-files '*.cc' '*.h')
 clang-format --dry-run --Werror "${sources[@]}"
 
 step "build (ASan+UBSan)"
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
-  -DMESHPRESS_WERROR=ON -DMESHPRESS_SANITIZE=ON -DMESHPRESS_BENCH=OFF >/dev/null
-cmake --build build-asan -j "$jobs"
+cmake --preset asan >/dev/null
+cmake --build --preset asan -j "$jobs"
 
 step "tests (ASan+UBSan)"
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$jobs"
+ctest --preset asan -j "$jobs"
 
 step "fuzz (${fuzz_seconds} s per target)"
-CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DMESHPRESS_FUZZ=ON -DMESHPRESS_TESTS=OFF -DMESHPRESS_BENCH=OFF -DMESHPRESS_WERROR=ON >/dev/null
-cmake --build build-fuzz -j "$jobs" --target fuzz_ogre_binary fuzz_ogre_xml fuzz_max3ds fuzz_web
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz -j "$jobs"
 run_fuzzer() {  # name seed-folder [more libFuzzer flags]
   local work name=$1 seeds=$2
   shift 2
