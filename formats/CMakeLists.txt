@@ -16,7 +16,7 @@ meshpress_layer(formats FOLDERS formats DEPENDS model base
     max3ds/smoothing.cc
     max3ds/writer.cc
     draco/draco_mesh.cc
-    draco/drc.cc
+    drc/drc.cc
     gltf/glb.cc
     gltf/glb_check.cc
     publish.cc)

@@ -13,21 +13,18 @@ meshpress_layer(model FOLDERS src/model DEPENDS base
     model/asset.cc
     model/vertex_format.cc)
 
-# The exact predicates and the CGAL triangulation move here from merge/ (with CGAL and the
-# -O3 of triangulate.cc below); optimize and diff then add geometry to their DEPENDS.
-# meshpress_layer(geometry FOLDERS src/geometry DEPENDS base
-#   SOURCES
-#     geometry/triangulate.cc)
+meshpress_layer(geometry FOLDERS src/geometry DEPENDS base
+  SOURCES
+    geometry/triangulate.cc)
+# CGAL (header-only, with GMP) is used by geometry/triangulate.cc alone; no public header
+# includes it, so only GMP's link reaches the users of the library.
+target_link_libraries(meshpress_geometry PRIVATE $<BUILD_INTERFACE:CGAL::CGAL>
+  PkgConfig::MESHPRESS_GMP)
 
-meshpress_layer(optimize FOLDERS src/records src/merge DEPENDS model base
+meshpress_layer(optimize FOLDERS src/records src/merge DEPENDS geometry model base
   SOURCES
     records/triangle_records.cc
-    merge/merge.cc
-    merge/triangulate.cc)
-# CGAL (header-only, with GMP) is used by merge/triangulate.cc alone; no public header
-# includes it, so only GMP's link reaches the users of the library.
-target_link_libraries(meshpress_optimize PRIVATE $<BUILD_INTERFACE:CGAL::CGAL>
-  PkgConfig::MESHPRESS_GMP)
+    merge/merge.cc)
 
 meshpress_layer(diff FOLDERS src/diff DEPENDS model base
   SOURCES
@@ -41,5 +38,5 @@ meshpress_layer(diff FOLDERS src/diff DEPENDS model base
 # RelWithDebInfo's -O2 (docs/benchmarks.md, optimizer section); the rest keeps the build
 # type's level. Floating-point results are the same (no fast-math, no FMA contraction on
 # the baseline instruction set).
-set_source_files_properties(records/triangle_records.cc merge/merge.cc merge/triangulate.cc
+set_source_files_properties(records/triangle_records.cc merge/merge.cc geometry/triangulate.cc
   PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo,Release>:-O3>")

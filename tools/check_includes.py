@@ -51,8 +51,6 @@ STANDARD = re.compile(r"^[a-z_0-9]+$")  # <vector>, <cstdint>: no extension, no 
 # is (file, included header, why); an entry that no longer matches an include is reported,
 # so that the list only shrinks. The lead empties it when the branches are merged.
 KNOWN = [
-    ("src/records/triangle_records.cc", "src/merge/triangulate.h",
-     "the exact predicates move to src/geometry/"),
     ("formats/draco/draco_mesh.cc", "src/records/triangle_records.h",
      "records::SubmeshTriangles becomes the model's Faces (src/model/faces.h)"),
     ("formats/publish.h", "src/merge/merge.h",
