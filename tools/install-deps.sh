@@ -6,8 +6,8 @@
 set -euo pipefail
 
 packages=(
-  # build
-  build-essential cmake ninja-build pkg-config
+  # build; python3 runs the include check (tools/check_includes.py)
+  build-essential cmake ninja-build pkg-config python3
   # libraries
   libcli11-dev libtinyxml2-dev libfast-float-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
