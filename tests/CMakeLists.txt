@@ -25,7 +25,7 @@ function(meshpress_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900 COST ${ARG_COST})
 endfunction()
 
-meshpress_test(unit_tests vertex_format_test.cc)
+meshpress_test(unit_tests vertex_format_test.cc scratch_test.cc)
 meshpress_test(ogre_binary_tests ogre_binary_corpus_test.cc ogre_binary_robustness_test.cc
   ogre_binary_legacy_test.cc)
 add_dependencies(ogre_binary_tests meshpress)

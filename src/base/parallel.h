@@ -21,13 +21,6 @@ inline unsigned ThreadCount(int requested, std::size_t items) {
                                                        std::max<std::size_t>(items, 1)));
 }
 
-// The bytes the vectors hold (their capacity): for scratch that a thread keeps from call to
-// call while it is small.
-template <class... Vector>
-std::size_t CapacityBytes(const Vector&... v) {
-  return (std::size_t{0} + ... + (v.capacity() * sizeof(typename Vector::value_type)));
-}
-
 // Calls fn(i, worker) for every i in [0, n), on `threads` threads (the caller's one of them,
 // worker 0), each taking the next i when it is free.
 template <class Fn>

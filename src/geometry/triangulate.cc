@@ -23,6 +23,8 @@
 #include <exception>
 #include <vector>
 
+#include "src/base/scratch.h"
+
 namespace meshpress::geometry {
 namespace {
 
@@ -36,6 +38,14 @@ using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fbb>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Itag = CGAL::No_constraint_intersection_tag;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, Itag>;
+
+// TriangulatePolygon's lists (a ThreadScratch: one set per thread, reused from call to call).
+struct CdtScratch {
+  std::vector<Cdt::Vertex_handle> handles;
+  std::vector<Cdt::Edge> border;
+  std::vector<Cdt::Face_handle> stack;
+  std::size_t Bytes() const { return CapacityBytes(handles, border, stack); }
+};
 
 // Flood fill from `start` over non-constrained edges, giving `level`; constrained edges lead
 // to the next level (CGAL's polygon_triangulation example, with vectors for its lists: the
@@ -185,10 +195,10 @@ void TriangulatePolygon(const std::vector<Point2>& points,
   }
   try {
     Cdt cdt;
-    // Scratch reused from call to call on this thread.
-    thread_local std::vector<Cdt::Vertex_handle> handles;
-    thread_local std::vector<Cdt::Edge> border;
-    thread_local std::vector<Cdt::Face_handle> stack;
+    ThreadScratch<CdtScratch> scratch;
+    std::vector<Cdt::Vertex_handle>& handles = scratch->handles;
+    std::vector<Cdt::Edge>& border = scratch->border;
+    std::vector<Cdt::Face_handle>& stack = scratch->stack;
     handles.clear();
     border.clear();
     for (std::uint32_t i = 0; i < points.size(); ++i) {

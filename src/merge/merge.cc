@@ -22,6 +22,7 @@
 
 #include "src/base/json.h"
 #include "src/base/parallel.h"
+#include "src/base/scratch.h"
 #include "src/geometry/triangulate.h"
 #include "src/model/vertex_format.h"
 #include "src/records/triangle_records.h"
@@ -47,8 +48,6 @@ double Area2(const Point2& a, const Point2& b, const Point2& c) {
 // regions do not balance, and a second thread costs its start and a fresh malloc arena
 // (page faults), more than small work gains (the bogie sample's 6,700 triangles lose).
 constexpr std::size_t kParallelRecords = 20000, kParallelRegions = 32;
-// Elements of the triangulation's scratch kept from call to call on the calling thread.
-constexpr std::size_t kKeptScratch = 1 << 16;
 
 struct BoundaryInfo {
   std::uint32_t in_count = 0, out_count = 0;
@@ -75,9 +74,8 @@ struct RegionWork {
   std::vector<std::array<std::uint32_t, 3>> result;  // vertex indices
 };
 
-// The optimizer's per-position tables and per-region pools: the calling thread keeps them
-// from call to call while they are small (a dozen allocations fewer per call), like the
-// records' scratch.
+// The optimizer's per-position tables and per-region pools: a ThreadScratch (a dozen
+// allocations fewer per call).
 struct Tables {
   std::vector<std::uint32_t> incident_total, incident_active;
   std::vector<std::uint8_t> blocked, removable;
@@ -103,19 +101,35 @@ struct Tables {
                          barycentric);
   }
 };
-constexpr std::size_t kKeptTableBytes = std::size_t{1} << 18;
+
+// Per region's triangulation, reused from region to region by one worker (a WorkerScratch).
+struct TriangulateScratch {
+  std::vector<std::uint32_t> local, global;
+  std::vector<Point2> points;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;
+  std::vector<std::uint64_t> want, got, directed;
+  TriangulationResult tri;
+  std::size_t Bytes() const {
+    return CapacityBytes(local, global, points, segments, want, got, directed, tri.triangles) +
+           tri.error.capacity();
+  }
+};
 
 class Optimizer {
  public:
-  Optimizer(model::Asset& asset, const MergeOptions& options, Diagnostics& diag)
-      : asset_(asset), options_(options), diag_(diag) {}
-  ~Optimizer() {
-    if (t_.Bytes() <= kKeptTableBytes) KeptTables() = std::move(t_);
-  }
+  // On `rec`, the records of `asset`. The thread's kept tables are taken here, once the
+  // records are built: taken before them, they raised the 10M sample's peak memory
+  // (docs/benchmarks.md, optimizer).
+  Optimizer(model::Asset& asset, records::AssetRecords rec, const MergeOptions& options,
+            Diagnostics& diag)
+      : asset_(asset), options_(options), diag_(diag), rec_(std::move(rec)) {}
   Optimizer(const Optimizer&) = delete;
   Optimizer& operator=(const Optimizer&) = delete;
 
-  Result<MergeReport> Run();
+  // `start`: when the call began (its records included); `before`: the asset's statistics
+  // then.
+  Result<MergeReport> Run(std::chrono::steady_clock::time_point start,
+                          const model::AssetStats& before);
 
  private:
   void Prepare(RegionWork& w);
@@ -128,34 +142,6 @@ class Optimizer {
   // Whether boundary position `i` (pool index) of `w` lies straight between its two
   // boundary neighbours.
   bool Through(const RegionWork& w, std::size_t i) const;
-  // Per thread, reused from region to region by Triangulate, and on the calling thread from
-  // call to call (small meshes would spend a tenth of their time allocating it anew); released
-  // when a region made it large.
-  struct TriangulateScratch {
-    std::vector<std::uint32_t> local, global;
-    std::vector<Point2> points;
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;
-    std::vector<std::uint64_t> want, got, directed;
-    TriangulationResult tri;
-  };
-  static Tables& KeptTables() {
-    thread_local Tables tables;
-    return tables;
-  }
-  void TakeTables() {
-    std::swap(t_, KeptTables());
-    t_.positions.clear();
-    t_.vertices.clear();
-    t_.info.clear();
-    t_.boundary.clear();
-    t_.distinct.clear();
-    t_.keys.clear();
-    t_.barycentric.clear();
-  }
-  static TriangulateScratch& ThreadScratch() {
-    thread_local TriangulateScratch scratch;
-    return scratch;
-  }
   void Triangulate(RegionWork& w, TriangulateScratch& s);
   std::uint64_t LowerBound(const RegionWork& w, std::uint64_t* signature) const;
   void Apply();
@@ -165,11 +151,11 @@ class Optimizer {
     w.reason = std::move(reason);
   }
   std::span<const std::uint32_t> Positions(const RegionWork& w) const {
-    return {t_.positions.data() + w.first, w.count};
+    return {tables_->positions.data() + w.first, w.count};
   }
   // The region's boundary edges, as pool indices (after Prepare).
   std::span<const std::pair<std::uint32_t, std::uint32_t>> Boundary(const RegionWork& w) const {
-    return {t_.boundary.data() + w.first_boundary, w.boundary_count};
+    return {tables_->boundary.data() + w.first_boundary, w.boundary_count};
   }
   // Index of position `p` of region `w` in the pools (p must be one of its positions).
   std::size_t At(const RegionWork& w, std::uint32_t p) const {
@@ -183,10 +169,10 @@ class Optimizer {
   Diagnostics& diag_;
   records::AssetRecords rec_;
   std::vector<RegionWork> work_;
-  Tables t_;  // per position and per region (taken from KeptTables() after the records)
+  ThreadScratch<Tables> tables_;  // per position and per region
   // Per submesh: its indices before Apply replaced them (empty: not replaced).
   std::vector<std::vector<std::uint32_t>> original_indices_;
-  std::uint32_t stamp_ = 0;  // the current region's, for t_.stamp_of
+  std::uint32_t stamp_ = 0;  // the current region's, for Tables::stamp_of
   MergeReport report_;
 };
 
@@ -229,11 +215,11 @@ void Optimizer::Prepare(RegionWork& w) {
   // Distinct positions by stamp (no sort of all corners): one vertex per position, the
   // lowest, and every other one there must have its attributes.
   ++stamp_;
-  t_.distinct.clear();
-  t_.keys.clear();
+  tables_->distinct.clear();
+  tables_->keys.clear();
   bool seam = false;
   std::size_t interior = 0;  // record edges with their neighbour in the region (two per edge)
-  w.first_boundary = t_.boundary.size();
+  w.first_boundary = tables_->boundary.size();
   const std::vector<std::uint32_t>& idx = asset_.submeshes[w.submesh].index.indices;
   // Folds: in exact mode there are none. A region's triangles are non-degenerate and
   // joined by exactly coplanar pairs whose third corners lie on opposite sides of the shared
@@ -250,11 +236,11 @@ void Optimizer::Prepare(RegionWork& w) {
       return Fail(w, "a triangle is folded or degenerate in the region's projection");
     for (std::uint32_t k = 0; k < 3; ++k) {
       const std::uint32_t p = t.position[k], v = idx[3 * r + k];
-      if (t_.stamp_of[p] != stamp_) {
-        t_.stamp_of[p] = stamp_;
-        t_.slot_of[p] = static_cast<std::uint32_t>(t_.distinct.size());
-        t_.distinct.push_back({p, v});
-      } else if (std::uint32_t& first = t_.distinct[t_.slot_of[p]].second; first != v) {
+      if (tables_->stamp_of[p] != stamp_) {
+        tables_->stamp_of[p] = stamp_;
+        tables_->slot_of[p] = static_cast<std::uint32_t>(tables_->distinct.size());
+        tables_->distinct.push_back({p, v});
+      } else if (std::uint32_t& first = tables_->distinct[tables_->slot_of[p]].second; first != v) {
         seam = seam || !g.SameAttributes(first, v);
         first = std::min(first, v);
       }
@@ -264,39 +250,40 @@ void Optimizer::Prepare(RegionWork& w) {
         continue;
       }
       const std::uint32_t q = t.position[(k + 1) % 3];
-      t_.boundary.push_back({p, q});
-      t_.keys.push_back(std::uint64_t{std::min(p, q)} << 32 | std::max(p, q));
+      tables_->boundary.push_back({p, q});
+      tables_->keys.push_back(std::uint64_t{std::min(p, q)} << 32 | std::max(p, q));
     }
   }
   if (seam) return Fail(w, "attribute seam inside the region (one position, two attribute sets)");
-  w.boundary_count = t_.boundary.size() - w.first_boundary;
-  std::sort(t_.distinct.begin(), t_.distinct.end());
-  w.first = t_.positions.size();
-  for (std::size_t i = 0; i < t_.distinct.size(); ++i) {
-    t_.slot_of[t_.distinct[i].first] = static_cast<std::uint32_t>(i);
-    t_.positions.push_back(t_.distinct[i].first);
-    t_.vertices.push_back(t_.distinct[i].second);
-    t_.info.emplace_back();
+  w.boundary_count = tables_->boundary.size() - w.first_boundary;
+  std::sort(tables_->distinct.begin(), tables_->distinct.end());
+  w.first = tables_->positions.size();
+  for (std::size_t i = 0; i < tables_->distinct.size(); ++i) {
+    tables_->slot_of[tables_->distinct[i].first] = static_cast<std::uint32_t>(i);
+    tables_->positions.push_back(tables_->distinct[i].first);
+    tables_->vertices.push_back(tables_->distinct[i].second);
+    tables_->info.emplace_back();
   }
-  w.count = t_.positions.size() - w.first;
+  w.count = tables_->positions.size() - w.first;
   // (The region's boundary edges become pool indices here.)
   for (std::size_t k = w.first_boundary; k < w.first_boundary + w.boundary_count; ++k) {
-    auto& [a, b] = t_.boundary[k];
-    a = static_cast<std::uint32_t>(w.first + t_.slot_of[a]);
-    b = static_cast<std::uint32_t>(w.first + t_.slot_of[b]);
-    BoundaryInfo& out = t_.info[a];
+    auto& [a, b] = tables_->boundary[k];
+    a = static_cast<std::uint32_t>(w.first + tables_->slot_of[a]);
+    b = static_cast<std::uint32_t>(w.first + tables_->slot_of[b]);
+    BoundaryInfo& out = tables_->info[a];
     ++out.out_count;
     out.to = b;
-    BoundaryInfo& in = t_.info[b];
+    BoundaryInfo& in = tables_->info[b];
     ++in.in_count;
     in.from = a;
   }
   // Distinct edges: the interior ones (each shared by exactly two records: their edge lists
   // had no third entry) and the distinct boundary ones (non-manifold input repeats some).
-  std::sort(t_.keys.begin(), t_.keys.end());
+  std::sort(tables_->keys.begin(), tables_->keys.end());
   const std::size_t edges =
       interior / 2 +
-      static_cast<std::size_t>(std::unique(t_.keys.begin(), t_.keys.end()) - t_.keys.begin());
+      static_cast<std::size_t>(std::unique(tables_->keys.begin(), tables_->keys.end()) -
+                               tables_->keys.begin());
   w.chi = static_cast<std::int64_t>(w.count) - static_cast<std::int64_t>(edges) +
           static_cast<std::int64_t>(w.records.size());
   // The affine-attribute check, for regions with a vertex that could go (inside, or straight
@@ -307,9 +294,9 @@ void Optimizer::Prepare(RegionWork& w) {
   // round.)
   bool candidate = false;
   for (std::size_t i = w.first; i < w.first + w.count; ++i) {
-    t_.info[i].through = Through(w, i);
-    candidate =
-        candidate || (t_.info[i].in_count == 0 && t_.info[i].out_count == 0) || t_.info[i].through;
+    tables_->info[i].through = Through(w, i);
+    candidate = candidate || (tables_->info[i].in_count == 0 && tables_->info[i].out_count == 0) ||
+                tables_->info[i].through;
   }
   if (!candidate) return;
   if (const std::string_view attribute = CheckAffine(w); !attribute.empty()) {
@@ -346,15 +333,17 @@ std::string_view Optimizer::CheckAffine(RegionWork& w) {
   if (best <= 0) return "POSITION";
   Point2 A = Project(P[a], w.axis), B = Project(P[b], w.axis), C = Project(P[c], w.axis);
   double det = Area2(A, B, C);
-  std::uint32_t va = t_.vertices[At(w, a)], vb = t_.vertices[At(w, b)], vc = t_.vertices[At(w, c)];
+  std::uint32_t va = tables_->vertices[At(w, a)], vb = tables_->vertices[At(w, b)],
+                vc = tables_->vertices[At(w, c)];
   // Each position's barycentric coordinates in A, B, C (the same for every element), when
   // an element is not the same everywhere.
-  t_.barycentric.clear();
+  tables_->barycentric.clear();
   auto barycentric = [&]() {
-    if (!t_.barycentric.empty()) return;
+    if (!tables_->barycentric.empty()) return;
     for (std::size_t i = 0; i < w.count; ++i) {
       Point2 q = Project(P[positions[i]], w.axis);
-      t_.barycentric.push_back({Area2(q, B, C) / det, Area2(A, q, C) / det, Area2(A, B, q) / det});
+      tables_->barycentric.push_back(
+          {Area2(q, B, C) / det, Area2(A, q, C) / det, Area2(A, B, q) / det});
     }
   };
   // The records' columns: every element but the position, in the order of vd->elements.
@@ -364,10 +353,10 @@ std::string_view Optimizer::CheckAffine(RegionWork& w) {
     if (&e == pos) continue;
     const records::GeometryRecords::Column& col = columns[column++];
     // The same bytes at every vertex (a flat region's normal): affine, nothing to decode.
-    const std::uint8_t* first = col.at(t_.vertices[w.first]);
+    const std::uint8_t* first = col.at(tables_->vertices[w.first]);
     std::size_t same = 1;
     while (same < w.count && records::GeometryRecords::SameBytes(
-                                 col.at(t_.vertices[w.first + same]), first, col.size))
+                                 col.at(tables_->vertices[w.first + same]), first, col.size))
       ++same;
     if (same == w.count) continue;
     barycentric();
@@ -392,14 +381,15 @@ std::string_view Optimizer::CheckAffine(RegionWork& w) {
     decode(va, fa);
     decode(vb, fb);
     decode(vc, fc);
-    std::vector<double>& values = t_.values;  // comps per position
+    std::vector<double>& values = tables_->values;  // comps per position
     values.resize(w.count * static_cast<std::size_t>(comps));
-    for (std::size_t i = 0; i < w.count; ++i) decode(t_.vertices[w.first + i], &values[i * comps]);
+    for (std::size_t i = 0; i < w.count; ++i)
+      decode(tables_->vertices[w.first + i], &values[i * comps]);
     double maxabs = 1;
     for (double f : values) maxabs = std::max(maxabs, std::fabs(f));
     const double tol = 4.0 * std::numeric_limits<float>::epsilon() * maxabs;
     for (std::size_t i = 0; i < w.count; ++i) {
-      const auto [la, lb, lc] = t_.barycentric[i];
+      const auto [la, lb, lc] = tables_->barycentric[i];
       for (int k = 0; k < comps; ++k) {
         double f = values[i * comps + k];
         if (constant) {
@@ -417,11 +407,12 @@ std::string_view Optimizer::CheckAffine(RegionWork& w) {
 }
 
 bool Optimizer::Through(const RegionWork& w, std::size_t i) const {
-  const BoundaryInfo& info = t_.info[i];
+  const BoundaryInfo& info = tables_->info[i];
   if (info.in_count != 1 || info.out_count != 1) return false;
   const auto& P = rec_.positions;
-  Point2 u = Project(P[t_.positions[info.from]], w.axis), m = Project(P[t_.positions[i]], w.axis),
-         v = Project(P[t_.positions[info.to]], w.axis);
+  Point2 u = Project(P[tables_->positions[info.from]], w.axis),
+         m = Project(P[tables_->positions[i]], w.axis),
+         v = Project(P[tables_->positions[info.to]], w.axis);
   return Orient2D(u, m, v) == 0 && (((u.x < m.x && m.x < v.x) || (v.x < m.x && m.x < u.x)) ||
                                     ((u.y < m.y && m.y < v.y) || (v.y < m.y && m.y < u.y)));
 }
@@ -450,37 +441,37 @@ bool Optimizer::PinIfMinimalPair(const TriangleRecordSet& set,
     const Point2 pm = Project(P[m], axis);
     if (Orient2D(pc, pm, pd) == 0) return false;  // straight (or worse): the full analysis
   }
-  for (std::uint32_t m : {p, q, c, d}) t_.pinned[m] = 1;
+  for (std::uint32_t m : {p, q, c, d}) tables_->pinned[m] = 1;
   return true;
 }
 
 void Optimizer::ComputeRemovable() {
-  std::fill(t_.incident_active.begin(), t_.incident_active.end(), 0);
-  t_.blocked = t_.pinned;
+  std::fill(tables_->incident_active.begin(), tables_->incident_active.end(), 0);
+  tables_->blocked = tables_->pinned;
   for (const RegionWork& w : work_) {
     if (w.failed) continue;
     const TriangleRecordSet& set = rec_.submeshes[w.submesh];
     for (std::uint32_t r : w.records)
-      for (std::uint32_t p : set.records[r].position) ++t_.incident_active[p];
+      for (std::uint32_t p : set.records[r].position) ++tables_->incident_active[p];
     for (std::size_t i = w.first; i < w.first + w.count; ++i) {
-      const BoundaryInfo& info = t_.info[i];
+      const BoundaryInfo& info = tables_->info[i];
       if (info.in_count == 0 && info.out_count == 0) continue;
-      const std::uint32_t p = t_.positions[i];
-      if (!info.through) t_.blocked[p] = 1;
+      const std::uint32_t p = tables_->positions[i];
+      if (!info.through) tables_->blocked[p] = 1;
     }
   }
-  for (std::size_t p = 0; p < t_.removable.size(); ++p)
-    t_.removable[p] =
-        !t_.blocked[p] && t_.incident_total[p] > 0 && t_.incident_total[p] == t_.incident_active[p];
+  for (std::size_t p = 0; p < tables_->removable.size(); ++p)
+    tables_->removable[p] = !tables_->blocked[p] && tables_->incident_total[p] > 0 &&
+                            tables_->incident_total[p] == tables_->incident_active[p];
 }
 
 std::uint64_t Optimizer::LowerBound(const RegionWork& w, std::uint64_t* signature) const {
   std::uint64_t removed = 0, removed_boundary = 0, sig = 0x12345;
   for (std::size_t i = w.first; i < w.first + w.count; ++i) {
-    const std::uint32_t p = t_.positions[i];
-    if (t_.removable[p]) {
+    const std::uint32_t p = tables_->positions[i];
+    if (tables_->removable[p]) {
       ++removed;
-      if (t_.info[i].in_count != 0 || t_.info[i].out_count != 0) ++removed_boundary;
+      if (tables_->info[i].in_count != 0 || tables_->info[i].out_count != 0) ++removed_boundary;
       sig = (sig ^ p) * 0x100000001B3ull;
     }
   }
@@ -508,8 +499,8 @@ void Optimizer::Triangulate(RegionWork& w, TriangulateScratch& s) {
   s.directed.reserve(3 * w.lower_bound);
   s.tri.triangles.reserve(w.lower_bound);
   for (std::size_t i = 0; i < w.count; ++i) {
-    const std::uint32_t p = t_.positions[w.first + i];
-    if (t_.removable[p]) continue;
+    const std::uint32_t p = tables_->positions[w.first + i];
+    if (tables_->removable[p]) continue;
     local[i] = static_cast<std::uint32_t>(points.size());
     points.push_back(Project(P[p], w.axis));
     global.push_back(static_cast<std::uint32_t>(w.first + i));
@@ -517,10 +508,12 @@ void Optimizer::Triangulate(RegionWork& w, TriangulateScratch& s) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>>& segments = s.segments;
   segments.clear();
   for (auto [a, b] : Boundary(w)) {  // pool indices
-    if (t_.removable[t_.positions[a]]) continue;
+    if (tables_->removable[tables_->positions[a]]) continue;
     std::size_t guard = 0;
-    while (t_.removable[t_.positions[b]] && guard++ <= w.boundary_count) b = t_.info[b].to;
-    if (t_.removable[t_.positions[b]]) return Fail(w, "a boundary loop lost all its vertices");
+    while (tables_->removable[tables_->positions[b]] && guard++ <= w.boundary_count)
+      b = tables_->info[b].to;
+    if (tables_->removable[tables_->positions[b]])
+      return Fail(w, "a boundary loop lost all its vertices");
     segments.push_back({local[a - w.first], local[b - w.first]});
   }
   w.has_result = false;
@@ -563,32 +556,31 @@ void Optimizer::Triangulate(RegionWork& w, TriangulateScratch& s) {
   w.result.clear();
   w.result.reserve(tri.triangles.size());
   for (const auto& t : tri.triangles)
-    w.result.push_back(
-        {t_.vertices[global[t[0]]], t_.vertices[global[t[1]]], t_.vertices[global[t[2]]]});
+    w.result.push_back({tables_->vertices[global[t[0]]], tables_->vertices[global[t[1]]],
+                        tables_->vertices[global[t[2]]]});
   w.has_result = true;
 }
 
-Result<MergeReport> Optimizer::Run() {
-  auto t0 = std::chrono::steady_clock::now();
-  model::AssetStats before = model::ComputeStats(asset_);
+Result<MergeReport> Optimizer::Run(std::chrono::steady_clock::time_point start,
+                                   const model::AssetStats& before) {
   report_.triangles_before = before.triangles;
   report_.vertices_before = before.vertices;
-  records::RecordOptions ro;
-  ro.angle_degrees = options_.angle_degrees;
-  ro.distance = options_.distance;
-  ro.threads = options_.threads;
-  ASSIGN_OR_RETURN(rec_, records::BuildRecords(asset_, ro));
-  // (Taken here, not earlier: at the start, the thread's first use of its kept tables
-  // changed the heap's layout enough to raise the 10M-triangle sample's peak by 37 MB.)
-  TakeTables();
+  // The tables hold what the thread's last call left: each is assigned or emptied here.
   const std::size_t np = rec_.positions.size();
-  t_.incident_total.assign(np, 0);
-  t_.incident_active.assign(np, 0);
-  t_.blocked.assign(np, 0);
-  t_.removable.assign(np, 0);
-  t_.pinned.assign(np, 0);
-  t_.stamp_of.assign(np, 0);
-  t_.slot_of.resize(np);
+  tables_->incident_total.assign(np, 0);
+  tables_->incident_active.assign(np, 0);
+  tables_->blocked.assign(np, 0);
+  tables_->removable.assign(np, 0);
+  tables_->pinned.assign(np, 0);
+  tables_->stamp_of.assign(np, 0);
+  tables_->slot_of.resize(np);
+  tables_->positions.clear();
+  tables_->vertices.clear();
+  tables_->info.clear();
+  tables_->boundary.clear();
+  tables_->distinct.clear();
+  tables_->keys.clear();
+  tables_->barycentric.clear();
   // Reserved, not touched: no page is faulted in beyond what is written.
   std::size_t regions = 0, region_records = 0, largest = 0;
   for (const TriangleRecordSet& set : rec_.submeshes) {
@@ -599,14 +591,14 @@ Result<MergeReport> Optimizer::Run() {
   }
   work_.reserve(regions);
   // The per-region scratch, for the largest region's corners.
-  t_.distinct.reserve(3 * largest);
-  t_.keys.reserve(3 * largest);
-  t_.barycentric.reserve(3 * largest);
-  t_.values.reserve(4 * 3 * largest);
-  t_.positions.reserve(3 * region_records);
-  t_.vertices.reserve(3 * region_records);
-  t_.info.reserve(3 * region_records);
-  t_.boundary.reserve(3 * region_records);
+  tables_->distinct.reserve(3 * largest);
+  tables_->keys.reserve(3 * largest);
+  tables_->barycentric.reserve(3 * largest);
+  tables_->values.reserve(4 * 3 * largest);
+  tables_->positions.reserve(3 * region_records);
+  tables_->vertices.reserve(3 * region_records);
+  tables_->info.reserve(3 * region_records);
+  tables_->boundary.reserve(3 * region_records);
   // Every triangle of every submesh counts, whatever its operation.
   for (std::uint32_t s = 0; s < asset_.submeshes.size(); ++s) {
     const model::SubMesh& sm = asset_.submeshes[s];
@@ -619,12 +611,12 @@ Result<MergeReport> Optimizer::Run() {
       if (!g.present) continue;
       for (const auto& t : records::SubmeshTriangles(sm, asset_))
         for (std::uint32_t v : t)
-          if (v < g.position.size()) ++t_.incident_total[g.position[v]];
+          if (v < g.position.size()) ++tables_->incident_total[g.position[v]];
       continue;
     }
     for (const TriangleRecord& r : set.records)
       for (std::uint32_t p : r.position)
-        if (p < np) ++t_.incident_total[p];
+        if (p < np) ++tables_->incident_total[p];
     for (std::uint32_t k = 0; k < set.regions.size(); ++k) {
       ++report_.regions;
       if (PinIfMinimalPair(set, set.regions[k])) {
@@ -661,12 +653,9 @@ Result<MergeReport> Optimizer::Run() {
     const unsigned threads = todo_records < kParallelRecords || todo.size() < kParallelRegions
                                  ? 1
                                  : ThreadCount(options_.threads, todo.size());
+    WorkerScratch<TriangulateScratch> scratch(threads);
     ParallelFor(todo.size(), threads,
-                [&](std::size_t i, unsigned) { Triangulate(*todo[i], ThreadScratch()); });
-    // The calling thread keeps its scratch for the next call only while it is small.
-    if (TriangulateScratch& s = ThreadScratch();
-        s.points.capacity() > kKeptScratch || s.directed.capacity() > kKeptScratch)
-      s = TriangulateScratch{};
+                [&](std::size_t i, unsigned worker) { Triangulate(*todo[i], scratch[worker]); });
     for (const RegionWork* w : todo) new_failure = new_failure || w->failed;
     if (!new_failure) break;
   }
@@ -696,7 +685,7 @@ Result<MergeReport> Optimizer::Run() {
   model::AssetStats after = model::ComputeStats(asset_);
   report_.triangles_after = after.triangles;
   report_.vertices_after = after.vertices;
-  report_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report_;
 }
 
@@ -944,8 +933,15 @@ void Optimizer::Compact() {
 }  // namespace
 
 Result<MergeReport> Optimize(model::Asset& asset, const MergeOptions& options, Diagnostics& diag) {
-  Optimizer opt(asset, options, diag);
-  return opt.Run();
+  const auto start = std::chrono::steady_clock::now();
+  const model::AssetStats before = model::ComputeStats(asset);
+  records::RecordOptions ro;
+  ro.angle_degrees = options.angle_degrees;
+  ro.distance = options.distance;
+  ro.threads = options.threads;
+  ASSIGN_OR_RETURN(records::AssetRecords rec, records::BuildRecords(asset, ro));
+  Optimizer opt(asset, std::move(rec), options, diag);
+  return opt.Run(start, before);
 }
 
 std::string ReportJson(const MergeReport& r) {

@@ -14,6 +14,7 @@
 #include <unordered_map>
 
 #include "src/base/parallel.h"
+#include "src/base/scratch.h"
 #include "src/geometry/predicates.h"
 #include "src/model/vertex_format.h"
 
@@ -130,18 +131,19 @@ struct UnionFind {
   }
 };
 
-// Scratch of the edge matching, reused from submesh to submesh.
+// Scratch of the edge matching, reused from submesh to submesh (a ThreadScratch on the calling
+// thread).
 struct EdgeScratch {
   std::vector<std::uint32_t> table, partner, pairs;  // hashed
   std::vector<std::uint64_t> keys;
-  std::vector<std::uint32_t> local, seen, corner, start;  // sorted (local: all kNone between)
+  // Sorted. `local`, by welded position: its dense id in the submesh being matched, kNone for
+  // every position between submeshes (each resets the ones it set, listed in `seen`).
+  std::vector<std::uint32_t> local, seen, corner, start;
   std::vector<std::uint64_t> edges;
   std::size_t Bytes() const {
     return CapacityBytes(table, partner, pairs, keys, local, seen, corner, start, edges);
   }
 };
-// The calling thread keeps its scratch for the next call while it is at most this big.
-constexpr std::size_t kKeptScratchBytes = std::size_t{1} << 18;
 
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
@@ -600,17 +602,9 @@ Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions
   for (const model::SubMesh& sm : asset.submeshes) indices += sm.index.indices.size();
   const unsigned threads =
       indices < kParallelIndices ? 1 : ThreadCount(options.threads, order.size());
-  thread_local EdgeScratch kept;  // the calling thread's, from call to call while small
-  std::vector<EdgeScratch> scratch(threads - 1);
-  try {
-    ParallelFor(order.size(), threads, [&](std::size_t k, unsigned worker) {
-      build(order[k], worker == 0 ? kept : scratch[worker - 1]);
-    });
-  } catch (...) {
-    kept = EdgeScratch{};  // (`local` may be left marked)
-    throw;
-  }
-  if (kept.Bytes() > kKeptScratchBytes) kept = EdgeScratch{};
+  WorkerScratch<EdgeScratch> scratch(threads);
+  ParallelFor(order.size(), threads,
+              [&](std::size_t k, unsigned worker) { build(order[k], scratch[worker]); });
   return out;
 }
 
