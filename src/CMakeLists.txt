@@ -12,6 +12,8 @@ add_library(meshpress_core
   diff/vertex_deviation.cc
   model/asset.cc
   model/vertex_format.cc
+  records/geometry_records.cc
+  records/regions.cc
   records/triangle_records.cc
   merge/merge.cc
   geometry/triangulate.cc
@@ -31,5 +33,6 @@ target_link_libraries(meshpress_core PRIVATE CGAL::CGAL)
 # RelWithDebInfo's -O2 (docs/benchmarks.md, optimizer section); the rest keeps the build
 # type's level. Floating-point results are the same (no fast-math, no FMA contraction on
 # the baseline instruction set).
-set_source_files_properties(records/triangle_records.cc merge/merge.cc geometry/triangulate.cc
+set_source_files_properties(records/geometry_records.cc records/regions.cc
+  records/triangle_records.cc merge/merge.cc geometry/triangulate.cc
   PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo,Release>:-O3>")

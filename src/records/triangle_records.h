@@ -27,10 +27,9 @@ struct RecordOptions {
   int threads = 0;  // submeshes built in parallel by this many threads; 0: one per core
   // Submeshes of up to this many triangles match their edges in a hash table (32 bytes a
   // triangle, so up to 32 KB, a typical L1 data cache; 42 more of keys and pairs), bigger
-  // ones in lists sorted by position; the result is the same (a test compares). Measured:
-  // the table is faster on small submeshes (tudorhouse, 979 triangles, 0.93x) and slower on
-  // bigger ones despite fewer instructions (bogie, 6,700 triangles, 1.02x; Sphere1000,
-  // 1,984: 1.13x): the lists' accesses are mostly sequential, the table's random.
+  // ones in lists sorted by position; the result is the same (a test compares). The table
+  // is faster on small submeshes, the lists on bigger ones despite more instructions: their
+  // accesses are mostly sequential, the table's random (docs/benchmarks.md, optimizer).
   std::size_t hashed_edge_records = 1024;
   bool exact() const { return angle_degrees <= 0 && distance <= 0; }
 };
