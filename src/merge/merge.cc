@@ -179,13 +179,14 @@ class Optimizer {
 void Optimizer::Prepare(RegionWork& w) {
   const TriangleRecordSet& set = rec_.submeshes[w.submesh];
   const records::GeometryRecords& g = rec_.geometries[set.target];
-  const auto& P = rec_.positions;
+  const auto& welded = rec_.positions;
   // Projection from the largest triangle (best conditioned), orientation from it exactly.
   double best = -1;
   std::uint32_t seed = w.records[0];
   for (std::uint32_t r : w.records) {
     const TriangleRecord& t = set.records[r];
-    Vec3 n = geometry::TriangleNormal(P[t.position[0]], P[t.position[1]], P[t.position[2]]);
+    Vec3 n = geometry::TriangleNormal(welded[t.position[0]], welded[t.position[1]],
+                                      welded[t.position[2]]);
     double l = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
     if (l > best) {
       best = l;
@@ -199,12 +200,13 @@ void Optimizer::Prepare(RegionWork& w) {
     if (options_.exact()) {
       w.deviation = 0;
     } else {
-      Vec3 n = geometry::TriangleNormal(P[t.position[0]], P[t.position[1]], P[t.position[2]]);
+      Vec3 n = geometry::TriangleNormal(welded[t.position[0]], welded[t.position[1]],
+                                        welded[t.position[2]]);
       double len = std::sqrt(best);
-      const Vec3& a = P[t.position[0]];
+      const Vec3& a = welded[t.position[0]];
       for (std::uint32_t r : w.records)
         for (std::uint32_t p : set.records[r].position) {
-          const Vec3& q = P[p];
+          const Vec3& q = welded[p];
           double d =
               std::fabs((q[0] - a[0]) * n[0] + (q[1] - a[1]) * n[1] + (q[2] - a[2]) * n[2]) / len;
           w.deviation = std::max(w.deviation, 2 * d);
@@ -230,9 +232,9 @@ void Optimizer::Prepare(RegionWork& w) {
   for (std::uint32_t r : w.records) {
     const TriangleRecord& t = set.records[r];
     if (folds && (t.axis == w.axis ? t.orientation
-                                   : Orient2D(Project(P[t.position[0]], w.axis),
-                                              Project(P[t.position[1]], w.axis),
-                                              Project(P[t.position[2]], w.axis))) != w.sign)
+                                   : Orient2D(Project(welded[t.position[0]], w.axis),
+                                              Project(welded[t.position[1]], w.axis),
+                                              Project(welded[t.position[2]], w.axis))) != w.sign)
       return Fail(w, "a triangle is folded or degenerate in the region's projection");
     for (std::uint32_t k = 0; k < 3; ++k) {
       const std::uint32_t p = t.position[k], v = idx[3 * r + k];
@@ -311,27 +313,29 @@ std::string_view Optimizer::CheckAffine(RegionWork& w) {
   const TriangleRecordSet& set = rec_.submeshes[w.submesh];
   const model::VertexData* vd = asset_.TargetGeometry(set.target);
   const model::VertexElement* pos = vd->FindElement(model::kPosition);
-  const auto& P = rec_.positions;
+  const auto& welded = rec_.positions;
   // A well-spread base triangle keeps the barycentric coordinates small.
   const std::span<const std::uint32_t> positions = Positions(w);
   std::uint32_t a = positions[0], b = a;
   for (std::uint32_t p : positions) {
-    Point2 q = Project(P[p], w.axis), qa = Project(P[a], w.axis), qb = Project(P[b], w.axis);
+    Point2 q = Project(welded[p], w.axis), qa = Project(welded[a], w.axis),
+           qb = Project(welded[b], w.axis);
     if (q.x < qa.x || (q.x == qa.x && q.y < qa.y)) a = p;
     if (q.x > qb.x || (q.x == qb.x && q.y > qb.y)) b = p;
   }
   std::uint32_t c = a;
   double best = 0;
   for (std::uint32_t p : positions) {
-    double ar =
-        std::fabs(Area2(Project(P[a], w.axis), Project(P[b], w.axis), Project(P[p], w.axis)));
+    double ar = std::fabs(
+        Area2(Project(welded[a], w.axis), Project(welded[b], w.axis), Project(welded[p], w.axis)));
     if (ar > best) {
       best = ar;
       c = p;
     }
   }
   if (best <= 0) return "POSITION";
-  Point2 A = Project(P[a], w.axis), B = Project(P[b], w.axis), C = Project(P[c], w.axis);
+  Point2 A = Project(welded[a], w.axis), B = Project(welded[b], w.axis),
+         C = Project(welded[c], w.axis);
   double det = Area2(A, B, C);
   std::uint32_t va = tables_->vertices[At(w, a)], vb = tables_->vertices[At(w, b)],
                 vc = tables_->vertices[At(w, c)];
@@ -341,7 +345,7 @@ std::string_view Optimizer::CheckAffine(RegionWork& w) {
   auto barycentric = [&]() {
     if (!tables_->barycentric.empty()) return;
     for (std::size_t i = 0; i < w.count; ++i) {
-      Point2 q = Project(P[positions[i]], w.axis);
+      Point2 q = Project(welded[positions[i]], w.axis);
       tables_->barycentric.push_back(
           {Area2(q, B, C) / det, Area2(A, q, C) / det, Area2(A, B, q) / det});
     }
@@ -409,10 +413,10 @@ std::string_view Optimizer::CheckAffine(RegionWork& w) {
 bool Optimizer::Through(const RegionWork& w, std::size_t i) const {
   const BoundaryInfo& info = tables_->info[i];
   if (info.in_count != 1 || info.out_count != 1) return false;
-  const auto& P = rec_.positions;
-  Point2 u = Project(P[tables_->positions[info.from]], w.axis),
-         m = Project(P[tables_->positions[i]], w.axis),
-         v = Project(P[tables_->positions[info.to]], w.axis);
+  const auto& welded = rec_.positions;
+  Point2 u = Project(welded[tables_->positions[info.from]], w.axis),
+         m = Project(welded[tables_->positions[i]], w.axis),
+         v = Project(welded[tables_->positions[info.to]], w.axis);
   return Orient2D(u, m, v) == 0 && (((u.x < m.x && m.x < v.x) || (v.x < m.x && m.x < u.x)) ||
                                     ((u.y < m.y && m.y < v.y) || (v.y < m.y && m.y < u.y)));
 }
@@ -431,14 +435,14 @@ bool Optimizer::PinIfMinimalPair(const TriangleRecordSet& set,
   while (e < 3 && !(x.mergeable[e] && x.neighbour[e] / 3 == region[1])) ++e;
   if (e == 3) return false;
   const TriangleRecord& y = set.records[region[1]];
-  const auto& P = rec_.positions;
+  const auto& welded = rec_.positions;
   const std::uint32_t p = x.position[e], q = x.position[(e + 1) % 3], c = x.position[(e + 2) % 3],
                       d = y.position[(x.neighbour[e] % 3 + 2) % 3];
   // x's own projection axis: x is not degenerate there, so neither is the plane.
   const int axis = x.axis;
-  const Point2 pc = Project(P[c], axis), pd = Project(P[d], axis);
+  const Point2 pc = Project(welded[c], axis), pd = Project(welded[d], axis);
   for (std::uint32_t m : {p, q}) {
-    const Point2 pm = Project(P[m], axis);
+    const Point2 pm = Project(welded[m], axis);
     if (Orient2D(pc, pm, pd) == 0) return false;  // straight (or worse): the full analysis
   }
   for (std::uint32_t m : {p, q, c, d}) tables_->pinned[m] = 1;
@@ -466,16 +470,20 @@ void Optimizer::ComputeRemovable() {
 }
 
 std::uint64_t Optimizer::LowerBound(const RegionWork& w, std::uint64_t* signature) const {
-  std::uint64_t removed = 0, removed_boundary = 0, sig = 0x12345;
+  // The signature: the removed positions (ascending) hashed as FNV-1a hashes bytes, with its
+  // prime, from an arbitrary seed (not FNV's offset basis: any would do). 0 stands for none
+  // removed, so a set that hashes to 0 (position 0x12345 alone, say) counts as none: its
+  // region keeps its triangles.
+  std::uint64_t removed = 0, removed_boundary = 0, hash = 0x12345;
   for (std::size_t i = w.first; i < w.first + w.count; ++i) {
     const std::uint32_t p = tables_->positions[i];
     if (tables_->removable[p]) {
       ++removed;
       if (tables_->info[i].in_count != 0 || tables_->info[i].out_count != 0) ++removed_boundary;
-      sig = (sig ^ p) * 0x100000001B3ull;
+      hash = (hash ^ p) * 0x100000001B3ull;
     }
   }
-  if (signature) *signature = removed ? sig : 0;
+  if (signature) *signature = removed ? hash : 0;
   std::int64_t v = static_cast<std::int64_t>(w.count - removed);
   std::int64_t b = static_cast<std::int64_t>(w.boundary_count - removed_boundary);
   return static_cast<std::uint64_t>(2 * v - b - 2 * w.chi);
@@ -483,7 +491,7 @@ std::uint64_t Optimizer::LowerBound(const RegionWork& w, std::uint64_t* signatur
 
 void Optimizer::Triangulate(RegionWork& w, TriangulateScratch& s) {
   const TriangleRecordSet& set = rec_.submeshes[w.submesh];
-  const auto& P = rec_.positions;
+  const auto& welded = rec_.positions;
   std::vector<std::uint32_t>& local = s.local;  // by index in the region
   local.assign(w.count, 0xFFFFFFFFu);
   std::vector<Point2>& points = s.points;
@@ -502,7 +510,7 @@ void Optimizer::Triangulate(RegionWork& w, TriangulateScratch& s) {
     const std::uint32_t p = tables_->positions[w.first + i];
     if (tables_->removable[p]) continue;
     local[i] = static_cast<std::uint32_t>(points.size());
-    points.push_back(Project(P[p], w.axis));
+    points.push_back(Project(welded[p], w.axis));
     global.push_back(static_cast<std::uint32_t>(w.first + i));
   }
   std::vector<std::pair<std::uint32_t, std::uint32_t>>& segments = s.segments;
@@ -547,9 +555,9 @@ void Optimizer::Triangulate(RegionWork& w, TriangulateScratch& s) {
   if (want != got) return Fail(w, "the new triangles do not have the region's boundary");
   for (std::uint32_t r : w.records) {
     const TriangleRecord& t = set.records[r];
-    area_old +=
-        std::fabs(Area2(Project(P[t.position[0]], w.axis), Project(P[t.position[1]], w.axis),
-                        Project(P[t.position[2]], w.axis)));
+    area_old += std::fabs(Area2(Project(welded[t.position[0]], w.axis),
+                                Project(welded[t.position[1]], w.axis),
+                                Project(welded[t.position[2]], w.axis)));
   }
   if (std::fabs(area_new - area_old) > 1e-9 * area_old)
     return Fail(w, "area differs (overlapping triangles in the region)");
@@ -566,14 +574,14 @@ Result<MergeReport> Optimizer::Run(std::chrono::steady_clock::time_point start,
   report_.triangles_before = before.triangles;
   report_.vertices_before = before.vertices;
   // The tables hold what the thread's last call left: each is assigned or emptied here.
-  const std::size_t np = rec_.positions.size();
-  tables_->incident_total.assign(np, 0);
-  tables_->incident_active.assign(np, 0);
-  tables_->blocked.assign(np, 0);
-  tables_->removable.assign(np, 0);
-  tables_->pinned.assign(np, 0);
-  tables_->stamp_of.assign(np, 0);
-  tables_->slot_of.resize(np);
+  const std::size_t positions = rec_.positions.size();
+  tables_->incident_total.assign(positions, 0);
+  tables_->incident_active.assign(positions, 0);
+  tables_->blocked.assign(positions, 0);
+  tables_->removable.assign(positions, 0);
+  tables_->pinned.assign(positions, 0);
+  tables_->stamp_of.assign(positions, 0);
+  tables_->slot_of.resize(positions);
   tables_->positions.clear();
   tables_->vertices.clear();
   tables_->info.clear();
@@ -616,7 +624,7 @@ Result<MergeReport> Optimizer::Run(std::chrono::steady_clock::time_point start,
     }
     for (const TriangleRecord& r : set.records)
       for (std::uint32_t p : r.position)
-        if (p < np) ++tables_->incident_total[p];
+        if (p < positions) ++tables_->incident_total[p];
     for (std::uint32_t k = 0; k < set.regions.size(); ++k) {
       ++report_.regions;
       if (PinIfMinimalPair(set, set.regions[k])) {
@@ -637,15 +645,15 @@ Result<MergeReport> Optimizer::Run(std::chrono::steady_clock::time_point start,
     std::size_t todo_records = 0;
     for (RegionWork& w : work_) {
       if (w.failed) continue;
-      std::uint64_t sig = 0;
-      w.lower_bound = LowerBound(w, &sig);
-      if (sig == 0) {
+      std::uint64_t signature = 0;
+      w.lower_bound = LowerBound(w, &signature);
+      if (signature == 0) {
         w.has_result = false;
         w.removal_signature = 0;
         continue;
       }
-      if (w.has_result && sig == w.removal_signature) continue;
-      w.removal_signature = sig;
+      if (w.has_result && signature == w.removal_signature) continue;
+      w.removal_signature = signature;
       todo.push_back(&w);
       todo_records += w.records.size();
     }
@@ -660,24 +668,25 @@ Result<MergeReport> Optimizer::Run(std::chrono::steady_clock::time_point start,
     if (!new_failure) break;
   }
   // Report.
-  std::uint64_t in_regions = 0, lb = 0;
+  // The triangles in regions, and the least they can become.
+  std::uint64_t in_regions = 0, regions_bound = 0;
   for (RegionWork& w : work_) {
     in_regions += w.records.size();
     if (w.failed) {
       report_.regions_skipped.push_back({w.submesh, w.region,
                                          static_cast<std::uint32_t>(w.records.size()),
                                          std::move(w.reason)});  // (not read again)
-      lb += w.lower_bound ? w.lower_bound : w.records.size();
+      regions_bound += w.lower_bound ? w.lower_bound : w.records.size();
     } else if (w.has_result) {
       ++report_.regions_merged;
-      lb += w.result.size();
+      regions_bound += w.result.size();
       report_.max_deviation = std::max(report_.max_deviation, w.deviation);
     } else {
       ++report_.regions_unchanged;
-      lb += w.records.size();
+      regions_bound += w.records.size();
     }
   }
-  report_.lower_bound_triangles = before.triangles - in_regions + lb;
+  report_.lower_bound_triangles = before.triangles - in_regions + regions_bound;
   if (report_.regions_merged > 0) {
     Apply();
     Compact();
