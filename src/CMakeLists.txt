@@ -26,6 +26,8 @@ target_link_libraries(meshpress_geometry PRIVATE $<BUILD_INTERFACE:CGAL::CGAL>
 
 meshpress_layer(optimize FOLDERS src/records src/merge DEPENDS geometry model base
   SOURCES
+    records/geometry_records.cc
+    records/regions.cc
     records/triangle_records.cc
     merge/merge.cc)
 
@@ -41,5 +43,5 @@ meshpress_layer(diff FOLDERS src/diff DEPENDS model base
 # run 2-8% faster at -O3 than at RelWithDebInfo's -O2 (docs/benchmarks.md, optimizer section);
 # the rest keeps the build type's level. Floating-point results are the same (no fast-math,
 # no FMA contraction on the baseline instruction set).
-set_source_files_properties(records/triangle_records.cc merge/merge.cc geometry/triangulate.cc
-  model/compact.cc PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo,Release>:-O3>")
+set_source_files_properties(records/geometry_records.cc records/regions.cc
+  records/triangle_records.cc merge/merge.cc geometry/triangulate.cc model/compact.cc PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo,Release>:-O3>")
