@@ -10,6 +10,7 @@
 #include "formats/gltf/gltf.h"
 #include "src/base/json.h"
 #include "src/diff/diff.h"
+#include "src/diff/web_error.h"
 
 namespace meshpress::publish {
 

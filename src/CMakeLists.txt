@@ -9,7 +9,7 @@ add_library(meshpress_core
   diff/diff.cc
   diff/render.cc
   diff/surface.cc
-  diff/vertex_deviation.cc
+  diff/web_error.cc
   model/asset.cc
   model/vertex_format.cc
   records/triangle_records.cc

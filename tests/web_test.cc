@@ -25,6 +25,7 @@
 #include "samples/sample_meshes.h"
 #include "src/base/file_io.h"
 #include "src/diff/diff.h"
+#include "src/diff/web_error.h"
 #include "src/merge/merge.h"
 #include "src/model/vertex_format.h"
 #include "tests/test_util.h"

@@ -77,13 +77,3 @@ DiffReport Diff(const model::Asset& a, const model::Asset& b, const DiffOptions&
 std::vector<std::array<double, 3>> CornerDistances(const Surface& a, const Surface& b);
 
 }  // namespace meshpress::diff
-
-namespace meshpress::diff {
-
-// Position error of a re-encoded mesh (quantization): the largest distance from a vertex that
-// a triangle of one asset uses to the nearest such vertex of the other, both ways. Unlike the
-// surface distance it sees a vertex that slid within its plane. Exact nearest-neighbour search
-// on a hash grid.
-double VertexDeviation(const model::Asset& a, const model::Asset& b);
-
-}  // namespace meshpress::diff

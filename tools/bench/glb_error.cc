@@ -7,8 +7,10 @@
 // src/diff: the symmetric Hausdorff distance (diff::Diff: every vertex plus area-weighted
 // samples on both sides, BVH closest points), and the largest distance of a decoded vertex
 // from the original surface (diff::CornerDistances). Also, vertex to vertex, the deviation of
-// unit normals, the first UV set (after KHR_texture_transform, where gltfpack puts its UV
-// dequantization) and colours, and a size breakdown by stream. A raw Draco file (.drc) is
+// positions (publish's vertex figure), unit normals, the first UV set (after
+// KHR_texture_transform, where gltfpack puts its UV dequantization) and colours
+// (src/diff/web_error.h: one definition for publish and this tool), and a size breakdown by
+// stream. A raw Draco file (.drc) is
 // read as one mesh without transform, texture coordinates as stored (meshpress writes Ogre's
 // top-left origin there).
 //   glb_error ORIGINAL.mesh|.mesh.xml|.3ds OUTPUT.glb|OUTPUT.drc [--json] [--samples N]
@@ -52,12 +54,15 @@
 #include "src/base/json.h"
 #include "src/diff/diff.h"
 #include "src/diff/surface.h"
+#include "src/diff/web_error.h"
 #include "src/model/asset.h"
 #include "src/model/vertex_format.h"
 
 namespace {
 
 using namespace meshpress;
+using diff::Corners;
+using diff::Normalized;
 using diff::Vec3;
 using json = nlohmann::json;
 using Mat4 = std::array<double, 16>;  // column-major, as glTF stores it
@@ -67,23 +72,6 @@ struct DecodeError : std::runtime_error {
 };
 
 [[noreturn]] void Fail(const std::string& what) { throw DecodeError(what); }
-
-// Triangles as corners (three per triangle) with the attributes every primitive had.
-struct Soup {
-  std::vector<Vec3> p;
-  std::vector<Vec3> n;
-  std::vector<std::array<double, 2>> uv;
-  std::vector<std::array<double, 4>> c;
-  bool has_n = true, has_uv = true, has_c = true;
-  std::uint64_t triangles() const { return p.size() / 3; }
-  // After the last primitive: drop an attribute some primitive lacked.
-  void Finish() {
-    if (p.empty()) has_n = has_uv = has_c = false;
-    if (!has_n) n.clear();
-    if (!has_uv) uv.clear();
-    if (!has_c) c.clear();
-  }
-};
 
 // One compressed or plain stream of the output, for the size breakdown.
 struct Stream {
@@ -147,11 +135,6 @@ Vec3 Point(const Mat4& m, const Vec3& p) {
   return {m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12],
           m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13],
           m[2] * p[0] + m[6] * p[1] + m[10] * p[2] + m[14]};
-}
-
-Vec3 Normalized(const Vec3& v) {
-  double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  return l > 0 ? Vec3{v[0] / l, v[1] / l, v[2] / l} : v;
 }
 
 // The matrix normals transform with: the cofactor matrix of the upper 3x3 (the inverse
@@ -311,8 +294,8 @@ class Gltf {
   }
 
   // World-space triangles of the default scene (all root nodes without scenes).
-  Soup Triangles() {
-    Soup s;
+  Corners Triangles() {
+    Corners s;
     std::vector<int> roots;
     const json& scenes = Array("scenes");
     if (!scenes.empty()) {
@@ -488,7 +471,7 @@ class Gltf {
     return out;
   }
 
-  void Node(int index, const Mat4& parent, int depth, Soup& s) {
+  void Node(int index, const Mat4& parent, int depth, Corners& s) {
     if (depth > 64) Fail("node hierarchy deeper than 64 (a cycle?)");
     const json& node = Item("nodes", static_cast<std::size_t>(index));
     const Mat4 world = Mul(parent, NodeMatrix(node));
@@ -537,7 +520,7 @@ class Gltf {
     return m;
   }
 
-  void Primitive(const json& prim, const Mat4& world, Soup& s) {
+  void Primitive(const json& prim, const Mat4& world, Corners& s) {
     ++primitives_;
     const int mode = prim.value("mode", 4);
     if (mode < 4) return;  // points and lines have no surface
@@ -630,7 +613,7 @@ class Gltf {
       for (std::size_t i = 1; i + 1 < indices.size(); ++i)
         tri(indices[0], indices[i], indices[i + 1]);
     }
-    // An attribute a primitive lacks is dropped for the whole output (Soup::Finish); keep the
+    // An attribute a primitive lacks is dropped for the whole output (Corners::Finish); keep the
     // arrays aligned with the corners meanwhile.
     if (!s.has_n) s.n.clear();
     if (!s.has_uv) s.uv.clear();
@@ -708,7 +691,7 @@ class Gltf {
 };
 
 // A raw Draco file: one mesh, attributes by their Draco type, no transform.
-Soup DracoFile(std::span<const std::uint8_t> bytes, std::vector<Stream>& streams) {
+Corners DracoFile(std::span<const std::uint8_t> bytes, std::vector<Stream>& streams) {
   draco::DecoderBuffer buffer;
   buffer.Init(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   draco::Decoder decoder;
@@ -721,7 +704,7 @@ Soup DracoFile(std::span<const std::uint8_t> bytes, std::vector<Stream>& streams
   const draco::PointAttribute* uv = mesh->GetNamedAttribute(draco::GeometryAttribute::TEX_COORD);
   const draco::PointAttribute* col = mesh->GetNamedAttribute(draco::GeometryAttribute::COLOR);
   if (pos == nullptr) Fail("Draco mesh without positions");
-  Soup s;
+  Corners s;
   s.has_n = nrm != nullptr;
   s.has_uv = uv != nullptr;
   s.has_c = col != nullptr;
@@ -750,179 +733,7 @@ Soup DracoFile(std::span<const std::uint8_t> bytes, std::vector<Stream>& streams
   return s;
 }
 
-// The original's triangles as the same kind of soup (per-submesh attributes as the diff reads
-// them; an attribute some triangle-bearing submesh lacks is dropped).
-Soup OriginalSoup(const diff::Surface& surface) {
-  Soup s;
-  for (const diff::SubmeshInfo& info : surface.submeshes) {
-    if (info.triangles == 0) continue;
-    s.has_n = s.has_n && info.has_normal;
-    s.has_uv = s.has_uv && info.has_uv;
-    s.has_c = s.has_c && info.has_colour;
-  }
-  for (const diff::SurfaceTriangle& t : surface.triangles) {
-    const diff::SubmeshInfo& info = surface.submeshes[t.submesh];
-    for (int k = 0; k < 3; ++k) {
-      s.p.push_back(t.p[k]);
-      if (s.has_n) s.n.push_back(Normalized(info.normal[t.vertex[k]]));
-      if (s.has_uv) s.uv.push_back(info.uv[t.vertex[k]]);
-      if (s.has_c) s.c.push_back(info.colour[t.vertex[k]]);
-    }
-  }
-  s.Finish();
-  return s;
-}
-
-// A one-submesh Asset of the corners' positions in doubles (unshared), for the diff's
-// distances: submeshes do not matter here, tools regroup them (gltfpack merges by material).
-model::Asset FlatAsset(const Soup& s) {
-  model::Asset a;
-  model::SubMesh& sm = a.submeshes.emplace_back();
-  sm.material = "flat";
-  sm.operation = model::kTriangleList;
-  sm.index.is_32bit = true;
-  model::VertexData& g = sm.geometry.emplace();
-  g.elements = {{0, model::kDouble3, model::kPosition, 0, 0}};
-  model::VertexBuffer& b = g.buffers.emplace_back();
-  b.vertex_size = 24;
-  g.vertex_count = static_cast<std::uint32_t>(s.p.size());
-  b.data.resize(24 * s.p.size());
-  std::memcpy(b.data.data(), s.p.data(), b.data.size());
-  sm.index.indices.resize(s.p.size());
-  for (std::size_t i = 0; i < s.p.size(); ++i) sm.index.indices[i] = static_cast<std::uint32_t>(i);
-  return a;
-}
-
-// Attribute deviation of a lossy output, vertex to vertex. Quantization moves a vertex by up
-// to some largest displacement D, which the largest distance of a decoded corner from its
-// nearest original corner estimates (isolated vertices have no nearer stranger). The
-// counterparts of a decoded corner are the original corners within D of it (at least its
-// nearest, and all those at the same position: seams duplicate positions), and the smallest
-// difference among them counts: a lower estimate that does not confuse a vertex with its seam
-// neighbour. Corners among whose counterparts some original normal is zero (no direction;
-// writers substitute one) are left out of the normal figures. The diff's own attribute
-// comparison (at closest surface points) suits lossless outputs only: once positions move, the
-// closest point of a thin part can be on its other side.
-struct Deviation {
-  double normal_max = 0, normal_mean = 0;  // length of the difference of unit normals
-  double uv_max = 0, uv_mean = 0;          // UV units
-  double colour_max = 0;                   // largest channel difference
-  double position_max = 0;                 // decoded corner to its nearest original vertex
-};
-
-// Nearest original corners of a point: a k-d tree over the corners' positions.
-class PointTree {
- public:
-  explicit PointTree(const std::vector<Vec3>& p) : p_(p), order_(p.size()) {
-    for (std::uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
-    Build(0, order_.size(), 0);
-  }
-  // Squared distance to the nearest point.
-  double Nearest2(const Vec3& q) const {
-    double best = INFINITY;
-    Search(0, order_.size(), 0, q, best);
-    return best;
-  }
-  // Every point within sqrt(r2) of q.
-  void Within(const Vec3& q, double r2, std::vector<std::uint32_t>& out) const {
-    Collect(0, order_.size(), 0, q, r2, out);
-  }
-
- private:
-  static double Dist2(const Vec3& a, const Vec3& b) {
-    double x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
-    return x * x + y * y + z * z;
-  }
-  void Build(std::size_t lo, std::size_t hi, int axis) {
-    if (hi - lo <= 1) return;
-    std::size_t mid = lo + (hi - lo) / 2;
-    std::nth_element(order_.begin() + static_cast<std::ptrdiff_t>(lo),
-                     order_.begin() + static_cast<std::ptrdiff_t>(mid),
-                     order_.begin() + static_cast<std::ptrdiff_t>(hi),
-                     [&](std::uint32_t a, std::uint32_t b) { return p_[a][axis] < p_[b][axis]; });
-    Build(lo, mid, (axis + 1) % 3);
-    Build(mid + 1, hi, (axis + 1) % 3);
-  }
-  void Search(std::size_t lo, std::size_t hi, int axis, const Vec3& q, double& best) const {
-    if (lo >= hi) return;
-    std::size_t mid = lo + (hi - lo) / 2;
-    const Vec3& m = p_[order_[mid]];
-    best = std::min(best, Dist2(q, m));
-    const double d = q[axis] - m[axis];
-    const int next = (axis + 1) % 3;
-    if (d < 0) {
-      Search(lo, mid, next, q, best);
-      if (d * d <= best) Search(mid + 1, hi, next, q, best);
-    } else {
-      Search(mid + 1, hi, next, q, best);
-      if (d * d <= best) Search(lo, mid, next, q, best);
-    }
-  }
-  void Collect(std::size_t lo, std::size_t hi, int axis, const Vec3& q, double r2,
-               std::vector<std::uint32_t>& out) const {
-    if (lo >= hi) return;
-    std::size_t mid = lo + (hi - lo) / 2;
-    const Vec3& m = p_[order_[mid]];
-    if (Dist2(q, m) <= r2) out.push_back(order_[mid]);
-    const double d = q[axis] - m[axis];
-    const int next = (axis + 1) % 3;
-    if (d <= 0 || d * d <= r2) Collect(lo, mid, next, q, r2, out);
-    if (d >= 0 || d * d <= r2) Collect(mid + 1, hi, next, q, r2, out);
-  }
-  const std::vector<Vec3>& p_;
-  std::vector<std::uint32_t> order_;
-};
-
-Deviation AttributeDeviation(const Soup& original, const Soup& output, bool n, bool uv, bool c,
-                             double diagonal) {
-  Deviation r;
-  if (original.p.empty() || output.p.empty()) return r;
-  const PointTree tree(original.p);
-  auto dist2 = [](const Vec3& a, const Vec3& b) {
-    double x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
-    return x * x + y * y + z * z;
-  };
-  std::vector<double> nearest(output.p.size());
-  for (std::size_t i = 0; i < output.p.size(); ++i) {
-    nearest[i] = std::sqrt(tree.Nearest2(output.p[i]));
-    r.position_max = std::max(r.position_max, nearest[i]);
-  }
-  // D, bounded so that a foreign output cannot make every corner a counterpart of every other.
-  const double reach = std::min(r.position_max, 1e-3 * diagonal);
-  double n_sum = 0, uv_sum = 0;
-  std::uint64_t n_count = 0;
-  std::vector<std::uint32_t> near;
-  for (std::size_t i = 0; i < output.p.size(); ++i) {
-    const double limit = std::max(nearest[i], reach) * (1 + 1e-9) + 1e-12 * diagonal;
-    near.clear();
-    tree.Within(output.p[i], limit * limit, near);
-    double dn = INFINITY, du = INFINITY, dc = INFINITY;
-    bool zero_normal = false;
-    for (std::uint32_t o : near) {
-      if (n) {
-        const Vec3& on = original.n[o];
-        zero_normal = zero_normal || (on[0] == 0 && on[1] == 0 && on[2] == 0);
-        dn = std::min(dn, std::sqrt(dist2(output.n[i], on)));
-      }
-      if (uv)
-        du = std::min(du, std::hypot(output.uv[i][0] - original.uv[o][0],
-                                     output.uv[i][1] - original.uv[o][1]));
-      if (c) {
-        double m = 0;
-        for (int k = 0; k < 4; ++k) m = std::max(m, std::abs(output.c[i][k] - original.c[o][k]));
-        dc = std::min(dc, m);
-      }
-    }
-    if (n && !zero_normal) r.normal_max = std::max(r.normal_max, dn), n_sum += dn, ++n_count;
-    if (uv) r.uv_max = std::max(r.uv_max, du), uv_sum += du;
-    if (c) r.colour_max = std::max(r.colour_max, dc);
-  }
-  r.normal_mean = n_count ? n_sum / static_cast<double>(n_count) : 0;
-  r.uv_mean = uv_sum / static_cast<double>(output.p.size());
-  return r;
-}
-
-std::string AttributeList(const Soup& s) {
+std::string AttributeList(const Corners& s) {
   std::string r = "position";
   if (s.has_n) r += " normal";
   if (s.has_uv) r += " uv";
@@ -969,9 +780,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   const diff::Surface original_surface = diff::BuildSurface(*asset);
-  const Soup original = OriginalSoup(original_surface);
+  const Corners original = diff::CornersOf(original_surface);
 
-  Soup output;
+  Corners output;
   std::vector<Stream> streams;
   std::uint64_t primitives = 0;
   std::uint64_t output_bytes = 0;
@@ -996,18 +807,12 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  const bool cmp_n = original.has_n && output.has_n;
-  const bool cmp_uv = original.has_uv && output.has_uv;
-  const bool cmp_c = original.has_c && output.has_c;
-  const model::Asset a = FlatAsset(original);
-  const model::Asset b = FlatAsset(output);
-  const diff::DiffReport d = diff::Diff(a, b, options);
-  const diff::Surface sa = diff::BuildSurface(a), sb = diff::BuildSurface(b);
-  double vertex_max = 0;
-  for (const auto& t : diff::CornerDistances(sb, sa))
-    for (double v : t) vertex_max = std::max(vertex_max, v);
+  const diff::WebError e = diff::MeasureWebError(original, output, options);
+  const diff::DiffReport& d = e.surface;
+  const diff::Deviation& dev = e.attributes;
+  const bool cmp_n = e.normals, cmp_uv = e.uvs, cmp_c = e.colours;
+  const double vertex_max = e.vertex_max;
   const double diag_len = d.diagonal > 0 ? d.diagonal : 1;
-  const Deviation dev = AttributeDeviation(original, output, cmp_n, cmp_uv, cmp_c, diag_len);
 
   if (as_json) {
     JsonWriter w;
@@ -1024,6 +829,7 @@ int main(int argc, char** argv) {
     w.Double("mean_original_to_output", d.mean_ab).Double("mean_output_to_original", d.mean_ba);
     w.Double("vertex_max", vertex_max).Double("vertex_max_relative", vertex_max / diag_len);
     w.Double("vertex_to_nearest_vertex", dev.position_max);
+    w.Double("vertex_deviation", e.vertex_deviation);
     auto opt = [&](const char* key, bool on, double v) {
       if (on) {
         w.Double(key, v);
