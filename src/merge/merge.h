@@ -15,8 +15,9 @@ namespace meshpress::merge {
 
 struct MergeOptions {
   // Both 0: merge only what is exactly planar in the stored coordinates. Otherwise
-  // near-planar regions (see records::RecordOptions) merge and the report gives the
-  // largest deviation introduced.
+  // near-planar regions (see records::RecordOptions; one given alone leaves the other
+  // unbounded, records::RecordOptions::Resolved) merge and the report gives the largest
+  // deviation introduced.
   double angle_degrees = 0;
   double distance = 0;
   int threads = 0;  // 0: one per core (big meshes only; the result does not depend on it)

@@ -307,7 +307,8 @@ std::vector<std::array<std::uint32_t, 3>> SubmeshTriangles(const model::SubMesh&
   return out;
 }
 
-Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions& options) {
+Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions& requested) {
+  const RecordOptions options = requested.Resolved();
   AssetRecords out;
   std::size_t all_vertices = 0;
   for (std::size_t t = 0; t <= asset.submeshes.size(); ++t)

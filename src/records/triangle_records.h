@@ -20,7 +20,8 @@ namespace meshpress::records {
 // When two neighbouring triangles are "on the same plane". Both zero (the default): exactly
 // coplanar (an exact orientation test on the stored coordinates). Otherwise a region grows
 // from a seed triangle while every added triangle's normal is within `angle_degrees` of the
-// seed's and its corners are within `distance` (model units) of the seed's plane.
+// seed's and its corners are within `distance` (model units) of the seed's plane; one of the
+// two given alone leaves the other unbounded (see Resolved).
 struct RecordOptions {
   double angle_degrees = 0;
   double distance = 0;
@@ -33,6 +34,14 @@ struct RecordOptions {
   // 1,984: 1.13x): the lists' accesses are mostly sequential, the table's random.
   std::size_t hashed_edge_records = 1024;
   bool exact() const { return angle_degrees <= 0 && distance <= 0; }
+  // The tolerances as applied: an angle alone allows any distance from the seed's plane, a
+  // distance alone any angle (up to 90 degrees); both or neither are taken as they are.
+  RecordOptions Resolved() const {
+    RecordOptions r = *this;
+    if (r.angle_degrees > 0 && r.distance <= 0) r.distance = INFINITY;
+    if (r.distance > 0 && r.angle_degrees <= 0) r.angle_degrees = 90;
+    return r;
+  }
 };
 
 // Per vertex of one geometry (the shared one or a submesh's own).

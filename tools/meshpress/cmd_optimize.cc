@@ -24,10 +24,12 @@ void AddOptimizeCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("OUT", args->out, "Output file (format from its extension)")->required();
   cmd->add_option("--report", args->report, "Write the JSON report to this file");
   cmd->add_option("--angle", args->angle,
-                  "Merge near-planar faces: normal angle tolerance in degrees (default: exact)")
+                  "Merge near-planar faces: normal angle tolerance in degrees (default: exact; "
+                  "alone: any distance)")
       ->check(CLI::Range(0.0, 90.0));
   cmd->add_option("--distance", args->distance,
-                  "Merge near-planar faces: distance to the plane in model units")
+                  "Merge near-planar faces: distance to the plane in model units (alone: any "
+                  "angle)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--strict", args->strict,
                 "Refuse (exit 5, nothing written) when derived data would be dropped");
@@ -43,8 +45,6 @@ void AddOptimizeCommand(CLI::App& app, int& exit_code) {
     merge::MergeOptions mo;
     mo.angle_degrees = args->angle;
     mo.distance = args->distance;
-    if (mo.angle_degrees > 0 && mo.distance <= 0) mo.distance = INFINITY;
-    if (mo.distance > 0 && mo.angle_degrees <= 0) mo.angle_degrees = 90;
     Result<merge::MergeReport> report = merge::Optimize(*asset, mo, diag);
     if (!report.ok()) {
       PrintWarnings(diag);

@@ -22,9 +22,11 @@ void AddRecordsCommand(CLI::App& app, int& exit_code) {
       "records", "Triangle records, JL_group1 / JL_group2 and merge regions per submesh");
   cmd->add_option("IN", args->in, "Input file")->required();
   cmd->add_flag("--json", args->json, "JSON with every region's records and boundary loops");
-  cmd->add_option("--angle", args->angle, "Normal angle tolerance in degrees (default exact)")
+  cmd->add_option("--angle", args->angle,
+                  "Normal angle tolerance in degrees (default exact; alone: any distance)")
       ->check(CLI::Range(0.0, 90.0));
-  cmd->add_option("--distance", args->distance, "Plane distance tolerance in model units")
+  cmd->add_option("--distance", args->distance,
+                  "Plane distance tolerance in model units (alone: any angle)")
       ->check(CLI::NonNegativeNumber);
   AddInputOptions(cmd, args->input);
   cmd->callback([args, &exit_code] {
