@@ -18,7 +18,6 @@ add_library(meshpress_formats
   draco/drc.cc
   gltf/glb.cc
   gltf/glb_check.cc
-  publish.cc
 )
 add_library(meshpress::formats ALIAS meshpress_formats)
 target_include_directories(meshpress_formats PUBLIC ${PROJECT_SOURCE_DIR})

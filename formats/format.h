@@ -45,6 +45,9 @@ struct Format {
   // nullptr when the format cannot be written.
   Result<std::vector<std::uint8_t>> (*write)(const model::Asset& asset, const WriteOptions& options,
                                              Diagnostics& diag);
+  // The options `write` refuses (kUnsupported), without an asset: a caller can reject them
+  // before any work (`write` checks them too). nullptr when the format cannot be written.
+  Status (*check_write)(const WriteOptions& options);
 };
 
 }  // namespace meshpress::formats

@@ -22,16 +22,21 @@ Result<model::Asset> ReadOgreBinary(std::span<const std::uint8_t> bytes, Diagnos
   return ogre_binary::Read(bytes, diag, o);
 }
 
+Status CheckOgreBinary(const WriteOptions& options) {
+  if (options.version.empty()) return Status();
+  const ogre_binary::VersionTraits* v = ogre_binary::FindVersionByName(options.version);
+  if (v == nullptr || !v->writable)
+    return Status(ErrorCode::kUnsupported, "unknown Ogre mesh version '" + options.version +
+                                               "' (use 1.100, 1.8, 1.7, 1.4 or 1.0)");
+  return Status();
+}
+
 Result<std::vector<std::uint8_t>> WriteOgreBinary(const model::Asset& asset,
                                                   const WriteOptions& options, Diagnostics& diag) {
+  RETURN_IF_ERROR(CheckOgreBinary(options));
   ogre_binary::WriteOptions o;
-  if (!options.version.empty()) {
-    const ogre_binary::VersionTraits* v = ogre_binary::FindVersionByName(options.version);
-    if (v == nullptr || !v->writable)
-      return Status(ErrorCode::kUnsupported, "unknown Ogre mesh version '" + options.version +
-                                                 "' (use 1.100, 1.8, 1.7, 1.4 or 1.0)");
-    o.version = std::string(v->header);
-  }
+  if (!options.version.empty())
+    o.version = std::string(ogre_binary::FindVersionByName(options.version)->header);
   o.byte_order = options.byte_order;
   return ogre_binary::Write(asset, o, diag);
 }
@@ -41,11 +46,16 @@ Result<model::Asset> ReadOgreXml(std::span<const std::uint8_t> bytes, Diagnostic
   return ogre_xml::Read(bytes, diag);
 }
 
-Result<std::vector<std::uint8_t>> WriteOgreXml(const model::Asset& asset,
-                                               const WriteOptions& options, Diagnostics& diag) {
+Status CheckOgreXml(const WriteOptions& options) {
   if (!options.version.empty() || options.byte_order)
     return Status(ErrorCode::kUnsupported,
                   "--format-version and --endian apply to binary .mesh output, not XML");
+  return Status();
+}
+
+Result<std::vector<std::uint8_t>> WriteOgreXml(const model::Asset& asset,
+                                               const WriteOptions& options, Diagnostics& diag) {
+  RETURN_IF_ERROR(CheckOgreXml(options));
   return ogre_xml::Write(asset, diag);
 }
 
@@ -57,10 +67,15 @@ Result<model::Asset> ReadMax3ds(std::span<const std::uint8_t> bytes, Diagnostics
   return max3ds::Read(bytes, diag, o);
 }
 
-Result<std::vector<std::uint8_t>> WriteMax3ds(const model::Asset& asset,
-                                              const WriteOptions& options, Diagnostics& diag) {
+Status CheckMax3ds(const WriteOptions& options) {
   if (!options.version.empty() || options.byte_order)
     return Status(ErrorCode::kUnsupported, ".3ds has one version and byte order (little-endian)");
+  return Status();
+}
+
+Result<std::vector<std::uint8_t>> WriteMax3ds(const model::Asset& asset,
+                                              const WriteOptions& options, Diagnostics& diag) {
+  RETURN_IF_ERROR(CheckMax3ds(options));
   max3ds::WriteOptions o;
   o.axis_conversion = options.axis_conversion;
   return max3ds::Write(asset, o, diag);
@@ -85,11 +100,16 @@ Result<model::Asset> ReadDrc(std::span<const std::uint8_t> bytes, Diagnostics& d
   return drc::Read(bytes, diag);
 }
 
-Result<std::vector<std::uint8_t>> WriteDrc(const model::Asset& asset, const WriteOptions& options,
-                                           Diagnostics& diag) {
+Status CheckDrc(const WriteOptions& options) {
   RETURN_IF_ERROR(RejectBinaryOptions(options, ".drc"));
   if (!options.draco)
     return Status(ErrorCode::kUnsupported, "a .drc file is always Draco-compressed (--no-draco)");
+  return Status();
+}
+
+Result<std::vector<std::uint8_t>> WriteDrc(const model::Asset& asset, const WriteOptions& options,
+                                           Diagnostics& diag) {
+  RETURN_IF_ERROR(CheckDrc(options));
   return drc::Write(asset, WebOptions(options), diag);
 }
 
@@ -98,19 +118,31 @@ Result<model::Asset> ReadGlb(std::span<const std::uint8_t> bytes, Diagnostics& d
   return gltf::Read(bytes, diag);
 }
 
+Status CheckGlb(const WriteOptions& options) { return RejectBinaryOptions(options, ".glb"); }
+
 Result<std::vector<std::uint8_t>> WriteGlb(const model::Asset& asset, const WriteOptions& options,
                                            Diagnostics& diag) {
-  RETURN_IF_ERROR(RejectBinaryOptions(options, ".glb"));
+  RETURN_IF_ERROR(CheckGlb(options));
   return gltf::Write(asset, WebOptions(options), diag);
 }
 
 const std::vector<Format>& Registry() {
   static const std::vector<Format> kFormats = {
-      {"ogre-mesh", {".mesh"}, &ogre_binary::Probe, &ReadOgreBinary, &WriteOgreBinary},
-      {"ogre-xml", {".mesh.xml", ".xml"}, &ogre_xml::Probe, &ReadOgreXml, &WriteOgreXml},
-      {"3ds", {".3ds"}, &max3ds::Probe, &ReadMax3ds, &WriteMax3ds},
-      {"drc", {".drc"}, &drc::Probe, &ReadDrc, &WriteDrc},
-      {"glb", {".glb"}, &gltf::Probe, &ReadGlb, &WriteGlb},
+      {"ogre-mesh",
+       {".mesh"},
+       &ogre_binary::Probe,
+       &ReadOgreBinary,
+       &WriteOgreBinary,
+       &CheckOgreBinary},
+      {"ogre-xml",
+       {".mesh.xml", ".xml"},
+       &ogre_xml::Probe,
+       &ReadOgreXml,
+       &WriteOgreXml,
+       &CheckOgreXml},
+      {"3ds", {".3ds"}, &max3ds::Probe, &ReadMax3ds, &WriteMax3ds, &CheckMax3ds},
+      {"drc", {".drc"}, &drc::Probe, &ReadDrc, &WriteDrc, &CheckDrc},
+      {"glb", {".glb"}, &gltf::Probe, &ReadGlb, &WriteGlb, &CheckGlb},
   };
   return kFormats;
 }

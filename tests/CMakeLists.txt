@@ -66,13 +66,27 @@ if(TARGET lib3ds_oracle)
   add_dependencies(max3ds_tests lib3ds_oracle)
 endif()
 meshpress_test(optimizer_tests COST 30 optimizer_test.cc optimizer_corpus_test.cc)
-target_link_libraries(optimizer_tests PRIVATE meshpress_samples)
+target_link_libraries(optimizer_tests PRIVATE meshpress_samples meshpress::pipeline)
 # Web delivery: .drc/.glb, publish; draco_decoder, assimp and draco_transcoder as clients.
 meshpress_test(web_tests COST 50 web_test.cc)
 # The Draco encoder test calls Draco directly (its imported targets are per directory).
 find_package(draco REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
-target_link_libraries(web_tests PRIVATE meshpress_samples draco::draco Eigen3::Eigen)
+target_link_libraries(web_tests PRIVATE meshpress_samples meshpress::pipeline draco::draco
+  Eigen3::Eigen)
 add_dependencies(web_tests meshpress)
+
+# The pipeline layer; publish's reported error is also compared with tools/bench/glb_error's
+# measurement when that benchmark tool is built (it needs tools/install-deps.sh --bench).
+find_package(nlohmann_json REQUIRED)
+meshpress_test(pipeline_tests COST 20 pipeline_test.cc)
+target_link_libraries(pipeline_tests PRIVATE meshpress::pipeline nlohmann_json::nlohmann_json)
+if(TARGET glb_error)
+  target_compile_definitions(pipeline_tests PRIVATE MESHPRESS_GLB_ERROR="$<TARGET_FILE:glb_error>")
+  add_dependencies(pipeline_tests glb_error)
+else()
+  target_compile_definitions(pipeline_tests PRIVATE MESHPRESS_GLB_ERROR="")
+  message(STATUS "tools/bench/glb_error is not built: pipeline_tests skips its comparison")
+endif()
 
 add_subdirectory(browser)

@@ -17,6 +17,7 @@
 #include "src/records/triangle_records.h"
 #include "tests/surface_checker.h"
 #include "tests/test_util.h"
+#include "tools/pipeline/report_json.h"
 
 namespace meshpress {
 namespace {
@@ -534,7 +535,8 @@ TEST(Optimizer, UvSeamOnOnePlane) {
   });
   Outcome o = Optimized(a);
   ExpectExact(o);
-  EXPECT_EQ(o.report.triangles_after, 4u) << merge::ReportJson(o.report);  // two rectangles
+  EXPECT_EQ(o.report.triangles_after, 4u)
+      << pipeline::OptimizeReportJson(o.report);  // two rectangles
   EXPECT_EQ(o.report.triangles_after, o.report.lower_bound_triangles);
   EXPECT_NEAR(o.cmp.open_length_after, o.cmp.open_length_before, 1e-9);
 }

@@ -20,7 +20,6 @@
 #include "formats/draco/drc.h"
 #include "formats/gltf/gltf.h"
 #include "formats/ogre_binary/ogre_binary.h"
-#include "formats/publish.h"
 #include "formats/registry.h"
 #include "samples/sample_meshes.h"
 #include "src/base/file_io.h"
@@ -29,6 +28,7 @@
 #include "src/merge/merge.h"
 #include "src/model/vertex_format.h"
 #include "tests/test_util.h"
+#include "tools/pipeline/publish.h"
 
 namespace meshpress {
 namespace {
@@ -77,14 +77,14 @@ std::uint64_t Sum(const std::vector<std::uint64_t>& v) {
 
 struct Published {
   std::vector<std::uint8_t> bytes;
-  publish::PublishReport report;
+  pipeline::PublishReport report;
   Diagnostics diag;
 };
 
 Published PublishAs(const model::Asset& a, const std::string& ext,
-                    publish::PublishOptions options = {}) {
+                    pipeline::PublishOptions options = {}) {
   Published p;
-  Result<std::vector<std::uint8_t>> r = publish::Publish(a, ext, options, p.diag, p.report);
+  Result<std::vector<std::uint8_t>> r = pipeline::Publish(a, ext, options, p.diag, p.report);
   EXPECT_TRUE(r.ok()) << r.status().ToString();
   if (r.ok()) p.bytes = std::move(*r);
   return p;

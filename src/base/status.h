@@ -9,7 +9,7 @@
 
 namespace meshpress {
 
-// Error classes. The CLI maps them to its documented exit codes (tools/meshpress/README).
+// Error classes. The CLI maps them to its documented exit codes (README.md, "Exit codes").
 enum class ErrorCode : std::uint8_t {
   kOk = 0,
   kInvalidInput,  // the input bytes are not a valid file of the format (exit 2)
@@ -32,6 +32,12 @@ class [[nodiscard]] Status {
   ErrorCode code() const { return code_; }
   const std::string& message() const { return message_; }
   const std::string& location() const { return location_; }
+  // The same failure at another location (a caller adding the file it read, say).
+  Status At(std::string location) const {
+    Status s = *this;
+    s.location_ = std::move(location);
+    return s;
+  }
   // "location: message", or just the message when there is no location.
   std::string ToString() const;
 

@@ -20,7 +20,6 @@
 #include <string_view>
 #include <unordered_set>
 
-#include "src/base/json.h"
 #include "src/base/parallel.h"
 #include "src/merge/triangulate.h"
 #include "src/model/vertex_format.h"
@@ -940,41 +939,6 @@ void Optimizer::Compact() {
 Result<MergeReport> Optimize(model::Asset& asset, const MergeOptions& options, Diagnostics& diag) {
   Optimizer opt(asset, options, diag);
   return opt.Run();
-}
-
-std::string ReportJson(const MergeReport& r) {
-  JsonWriter j;
-  j.BeginObject();
-  j.UInt("triangles_before", r.triangles_before);
-  j.UInt("triangles_after", r.triangles_after);
-  j.UInt("vertices_before", r.vertices_before);
-  j.UInt("vertices_after", r.vertices_after);
-  j.UInt("lower_bound_triangles", r.lower_bound_triangles);
-  j.UInt("regions", r.regions);
-  j.UInt("regions_merged", r.regions_merged);
-  j.UInt("regions_unchanged", r.regions_unchanged);
-  j.BeginArray("regions_skipped");
-  for (const SkippedRegion& s : r.regions_skipped) {
-    j.BeginObject();
-    j.UInt("submesh", s.submesh);
-    j.UInt("region", s.region);
-    j.UInt("triangles", s.triangles);
-    j.String("reason", s.reason);
-    j.EndObject();
-  }
-  j.EndArray();
-  j.BeginArray("submeshes_skipped");
-  for (const SkippedSubmesh& s : r.submeshes_skipped) {
-    j.BeginObject();
-    j.UInt("submesh", s.submesh);
-    j.String("reason", s.reason);
-    j.EndObject();
-  }
-  j.EndArray();
-  j.Double("max_deviation", r.max_deviation);
-  j.Double("seconds", r.seconds);
-  j.EndObject();
-  return j.str() + "\n";
 }
 
 }  // namespace meshpress::merge

@@ -55,7 +55,4 @@ struct MergeReport {
 // Warnings: dropped edge lists / LOD levels. Cost O(t log t) for t triangles.
 Result<MergeReport> Optimize(model::Asset& asset, const MergeOptions& options, Diagnostics& diag);
 
-// The report as JSON (the `--report` file).
-std::string ReportJson(const MergeReport& report);
-
 }  // namespace meshpress::merge

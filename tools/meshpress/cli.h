@@ -1,13 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Shared pieces of the meshpress command line: exit codes, reading inputs, writing outputs.
+// Shared pieces of the meshpress command line: exit codes, input options, how a command ends.
 #pragma once
 
 #include <string>
 
-#include "formats/format.h"
-#include "src/base/diagnostics.h"
 #include "src/base/status.h"
-#include "src/model/asset.h"
+#include "tools/pipeline/pipeline.h"
 
 namespace CLI {
 class App;
@@ -35,21 +33,20 @@ struct InputOptions {
 // Adds the options every reading command has (--ignore-lengths, --no-axis-conversion,
 // --salvage) to `cmd`.
 void AddInputOptions(CLI::App* cmd, InputOptions& input);
+// The load step of `path` with these options.
+pipeline::LoadRequest Input(const std::string& path, const InputOptions& input);
 
-// Prints "meshpress: error: <status>" and returns the exit code for it; `reading` tells
-// whether the failure concerns an input (2) or an output (4) when the code is kIoError.
-int Fail(const Status& status, bool reading);
-// Prints every warning as "meshpress: warning: ..." (notes as "note").
-void PrintWarnings(const Diagnostics& diag);
+// How a command's errors become exit codes: by the error's kind and the step that failed
+// (README.md, "Exit codes"), or, for `diff`, whose 0 and 1 are its answers, 2 for every one.
+enum class ErrorExits { kByKind, kAllInput };
 
-// Reads and parses `path`, choosing the format by extension confirmed by content.
-Result<model::Asset> LoadAsset(const std::string& path, Diagnostics& diag,
-                               const InputOptions& options);
+// The exit code of a failure `status` in `step` (kByKind).
+int ExitCodeOf(const Status& status, pipeline::Step step);
 
-// Serialises `asset` in the format of `path`'s extension and writes it atomically. Under
-// `strict`, refuses (kStrict, nothing written) when reading or writing lost anything.
-Status SaveAsset(const model::Asset& asset, const std::string& path,
-                 const formats::WriteOptions& options, bool strict, Diagnostics& diag);
+// Ends a command: prints every warning of the job once ("meshpress: warning: [part] ...",
+// notes as "note"), then its error if it failed ("meshpress: error: ..."), and returns the
+// exit code; kExitOk when it succeeded.
+int Finish(const pipeline::Outcome& outcome, ErrorExits rule = ErrorExits::kByKind);
 
 void AddConvertCommand(CLI::App& app, int& exit_code);
 void AddInfoCommand(CLI::App& app, int& exit_code);

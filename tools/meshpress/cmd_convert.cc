@@ -26,21 +26,16 @@ void AddConvertCommand(CLI::App& app, int& exit_code) {
                 "Refuse (exit 5, nothing written) when the output cannot hold everything");
   AddInputOptions(cmd, args->input);
   cmd->callback([args, &exit_code] {
-    Diagnostics diag;
-    Result<model::Asset> asset = LoadAsset(args->in, diag, args->input);
-    if (!asset.ok()) {
-      PrintWarnings(diag);
-      exit_code = Fail(asset.status(), true);
-      return;
-    }
-    formats::WriteOptions wo;
-    wo.version = args->version;
-    wo.axis_conversion = !args->input.no_axis_conversion;
+    pipeline::ConvertRequest request;
+    request.input = Input(args->in, args->input);
+    request.output.path = args->out;
+    request.output.options.version = args->version;
+    request.output.options.axis_conversion = !args->input.no_axis_conversion;
     if (!args->endian.empty())
-      wo.byte_order = args->endian == "big" ? ByteOrder::kBig : ByteOrder::kLittle;
-    Status s = SaveAsset(*asset, args->out, wo, args->strict, diag);
-    PrintWarnings(diag);
-    exit_code = s.ok() ? kExitOk : Fail(s, false);
+      request.output.options.byte_order =
+          args->endian == "big" ? ByteOrder::kBig : ByteOrder::kLittle;
+    request.output.strict = args->strict;
+    exit_code = Finish(pipeline::Convert(request).outcome);
   });
 }
 

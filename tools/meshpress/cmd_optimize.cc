@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `meshpress optimize IN OUT [--report FILE.json]`: the lossless coplanar merge.
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <cstdio>
 
-#include "src/base/file_io.h"
 #include "src/merge/merge.h"
 #include "tools/meshpress/cli.h"
 
@@ -35,40 +33,18 @@ void AddOptimizeCommand(CLI::App& app, int& exit_code) {
                 "Refuse (exit 5, nothing written) when derived data would be dropped");
   AddInputOptions(cmd, args->input);
   cmd->callback([args, &exit_code] {
-    Diagnostics diag;
-    Result<model::Asset> asset = LoadAsset(args->in, diag, args->input);
-    if (!asset.ok()) {
-      PrintWarnings(diag);
-      exit_code = Fail(asset.status(), true);
-      return;
-    }
-    merge::MergeOptions mo;
-    mo.angle_degrees = args->angle;
-    mo.distance = args->distance;
-    Result<merge::MergeReport> report = merge::Optimize(*asset, mo, diag);
-    if (!report.ok()) {
-      PrintWarnings(diag);
-      exit_code = Fail(report.status(), true);
-      return;
-    }
-    formats::WriteOptions wo;
-    wo.axis_conversion = !args->input.no_axis_conversion;  // .3ds out as it came in
-    Status s = SaveAsset(*asset, args->out, wo, args->strict, diag);
-    PrintWarnings(diag);
-    if (!s.ok()) {
-      exit_code = Fail(s, false);
-      return;
-    }
-    if (!args->report.empty()) {
-      std::string json = merge::ReportJson(*report);
-      Status rs =
-          WriteFileAtomic(args->report, std::vector<std::uint8_t>(json.begin(), json.end()));
-      if (!rs.ok()) {
-        exit_code = Fail(rs, false);
-        return;
-      }
-    }
-    const merge::MergeReport& r = *report;
+    pipeline::OptimizeRequest request;
+    request.input = Input(args->in, args->input);
+    request.options.angle_degrees = args->angle;
+    request.options.distance = args->distance;
+    request.output.path = args->out;
+    request.output.options.axis_conversion = !args->input.no_axis_conversion;  // .3ds as it came
+    request.output.strict = args->strict;
+    request.report_path = args->report;
+    pipeline::OptimizeResult result = pipeline::Optimize(request);
+    exit_code = Finish(result.outcome);
+    if (exit_code != kExitOk) return;
+    const merge::MergeReport& r = result.report;
     std::fprintf(stderr,
                  "meshpress: optimize: %llu -> %llu triangles (lower bound %llu), %llu -> %llu "
                  "vertices, %llu of %llu regions merged, %zu skipped, %.3f s\n",
@@ -79,7 +55,6 @@ void AddOptimizeCommand(CLI::App& app, int& exit_code) {
                  static_cast<unsigned long long>(r.vertices_after),
                  static_cast<unsigned long long>(r.regions_merged),
                  static_cast<unsigned long long>(r.regions), r.regions_skipped.size(), r.seconds);
-    exit_code = kExitOk;
   });
 }
 

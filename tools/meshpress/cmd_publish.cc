@@ -1,11 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `meshpress publish IN OUT.glb|OUT.drc`: optimize losslessly, compress with Draco, measure.
 #include <CLI/CLI.hpp>
-#include <cctype>
 #include <cstdio>
 
-#include "formats/publish.h"
-#include "src/base/file_io.h"
 #include "tools/meshpress/cli.h"
 
 namespace meshpress::cli {
@@ -36,46 +33,18 @@ void AddPublishCommand(CLI::App& app, int& exit_code) {
                 "Refuse (exit 5, nothing written) when the output cannot carry part of the input");
   AddInputOptions(cmd, args->input);
   cmd->callback([args, &exit_code] {
-    Diagnostics diag;
-    Result<model::Asset> asset = LoadAsset(args->in, diag, args->input);
-    if (!asset.ok()) {
-      PrintWarnings(diag);
-      exit_code = Fail(asset.status(), true);
-      return;
-    }
-    std::string ext = args->out.size() >= 4 ? args->out.substr(args->out.size() - 4) : "";
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    publish::PublishOptions po;
-    po.optimize = !args->no_optimize;
-    po.draco = !args->no_draco;
-    po.max_error = args->max_error;
-    publish::PublishReport report;
-    Result<std::vector<std::uint8_t>> bytes = publish::Publish(*asset, ext, po, diag, report);
-    PrintWarnings(diag);
-    if (!bytes.ok()) {
-      exit_code = Fail(bytes.status(), false);
-      return;
-    }
-    if (args->strict && diag.HasLoss()) {
-      exit_code = Fail({ErrorCode::kStrict,
-                        "refused under --strict: the output would lose what the warnings name; "
-                        "nothing written"},
-                       false);
-      return;
-    }
-    if (Status s = WriteFileAtomic(args->out, *bytes); !s.ok()) {
-      exit_code = Fail(s, false);
-      return;
-    }
-    if (!args->report.empty()) {
-      std::string json = publish::ReportJson(report);
-      Status rs =
-          WriteFileAtomic(args->report, std::vector<std::uint8_t>(json.begin(), json.end()));
-      if (!rs.ok()) {
-        exit_code = Fail(rs, false);
-        return;
-      }
-    }
+    pipeline::PublishRequest request;
+    request.input = Input(args->in, args->input);
+    request.output = args->out;
+    request.options.optimize = !args->no_optimize;
+    request.options.draco = !args->no_draco;
+    request.options.max_error = args->max_error;
+    request.strict = args->strict;
+    request.report_path = args->report;
+    pipeline::PublishResult result = pipeline::Publish(request);
+    exit_code = Finish(result.outcome);
+    if (exit_code != kExitOk) return;
+    const pipeline::PublishReport& report = result.report;
     std::fprintf(
         stderr,
         "meshpress: publish: %llu triangles in %zu mesh(es), %llu bytes (%s), max error "
@@ -84,7 +53,6 @@ void AddPublishCommand(CLI::App& app, int& exit_code) {
         static_cast<unsigned long long>(report.bytes), report.draco ? "Draco" : "uncompressed",
         report.max_error_achieved, report.max_error_requested,
         report.diagonal > 0 ? report.max_error_achieved / report.diagonal : 0.0, report.seconds);
-    exit_code = kExitOk;
   });
 }
 

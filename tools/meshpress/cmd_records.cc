@@ -4,9 +4,9 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
-#include "src/base/json.h"
 #include "src/records/triangle_records.h"
 #include "tools/meshpress/cli.h"
+#include "tools/pipeline/report_json.h"
 
 namespace meshpress::cli {
 
@@ -30,73 +30,26 @@ void AddRecordsCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::NonNegativeNumber);
   AddInputOptions(cmd, args->input);
   cmd->callback([args, &exit_code] {
-    Diagnostics diag;
-    Result<model::Asset> asset = LoadAsset(args->in, diag, args->input);
-    PrintWarnings(diag);
-    if (!asset.ok()) {
-      exit_code = Fail(asset.status(), true);
+    pipeline::RecordsRequest request;
+    request.input = Input(args->in, args->input);
+    request.options.angle_degrees = args->angle;
+    request.options.distance = args->distance;
+    pipeline::RecordsResult r = pipeline::Records(request);
+    exit_code = Finish(r.outcome);
+    if (exit_code != kExitOk) return;
+    const model::Asset& asset = r.bundle.meshes[0].asset;
+    if (args->json) {
+      std::printf("%s\n", pipeline::RecordsJson(args->in, asset, r.records).c_str());
       return;
     }
-    records::RecordOptions ro;
-    ro.angle_degrees = args->angle;
-    ro.distance = args->distance;
-    Result<records::AssetRecords> rec = records::BuildRecords(*asset, ro);
-    if (!rec.ok()) {
-      exit_code = Fail(rec.status(), true);
-      return;
+    std::printf("%-8s %-32s %10s %10s %10s %8s\n", "submesh", "material", "records", "group1",
+                "group2", "regions");
+    for (const records::TriangleRecordSet& set : r.records.submeshes) {
+      std::printf("%-8u %-32s %10zu %10zu %10zu %8zu%s%s\n", set.submesh,
+                  asset.submeshes[set.submesh].material.c_str(), set.records.size(),
+                  set.group1.size(), set.group2.size(), set.regions.size(),
+                  set.skip_reason.empty() ? "" : "  skipped: ", set.skip_reason.c_str());
     }
-    if (!args->json) {
-      std::printf("%-8s %-32s %10s %10s %10s %8s\n", "submesh", "material", "records", "group1",
-                  "group2", "regions");
-      for (const records::TriangleRecordSet& set : rec->submeshes) {
-        std::printf("%-8u %-32s %10zu %10zu %10zu %8zu%s%s\n", set.submesh,
-                    asset->submeshes[set.submesh].material.c_str(), set.records.size(),
-                    set.group1.size(), set.group2.size(), set.regions.size(),
-                    set.skip_reason.empty() ? "" : "  skipped: ", set.skip_reason.c_str());
-      }
-      exit_code = kExitOk;
-      return;
-    }
-    JsonWriter j;
-    j.BeginObject();
-    j.String("file", args->in);
-    j.BeginArray("submeshes");
-    for (const records::TriangleRecordSet& set : rec->submeshes) {
-      j.BeginObject();
-      j.UInt("submesh", set.submesh);
-      j.String("material", asset->submeshes[set.submesh].material);
-      if (!set.skip_reason.empty()) j.String("skipped", set.skip_reason);
-      j.UInt("records", set.records.size());
-      j.UInt("group1", set.group1.size());
-      j.UInt("group2", set.group2.size());
-      j.UInt("regions", set.regions.size());
-      j.BeginArray("region_list");
-      for (std::uint32_t r = 0; r < set.regions.size(); ++r) {
-        j.BeginObject();
-        j.UInt("id", r);
-        j.BeginArray("records");
-        for (std::uint32_t t : set.regions[r]) j.UInt("", t);
-        j.EndArray();
-        j.BeginArray("boundary_loops");
-        for (const auto& loop : records::BoundaryLoops(set, r)) {
-          j.BeginArray();
-          for (std::uint32_t p : loop) {
-            j.BeginArray();
-            for (double c : rec->positions[p]) j.Double("", c);
-            j.EndArray();
-          }
-          j.EndArray();
-        }
-        j.EndArray();
-        j.EndObject();
-      }
-      j.EndArray();
-      j.EndObject();
-    }
-    j.EndArray();
-    j.EndObject();
-    std::printf("%s\n", j.str().c_str());
-    exit_code = kExitOk;
   });
 }
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `publish`: the lossless optimize, then Draco compression into .glb or .drc, then an honest
-// measurement of what the compressed file decodes to.
+// `publish`: the lossless optimize, then the web format's writer (Draco compression into .glb
+// or .drc), then an honest measurement of what the written file decodes to.
 #pragma once
 
 #include <cstdint>
@@ -13,7 +13,7 @@
 #include "src/merge/merge.h"
 #include "src/model/asset.h"
 
-namespace meshpress::publish {
+namespace meshpress::pipeline {
 
 struct PublishOptions {
   bool optimize = true;
@@ -31,12 +31,12 @@ struct PublishedMesh {
 struct PublishReport {
   std::string format;  // "glb" or "drc"
   bool draco = true;
-  std::optional<merge::MergeReport> optimize;  // absent with --no-optimize
+  std::optional<merge::MergeReport> optimize;  // absent without the optimize step
   double diagonal = 0;                         // of the input's bounding box
   double max_error_requested = 0;              // model units
   // Measured on the decoded output: the nearest-vertex distance (both ways) to the mesh that
   // was encoded (after optimizing), the symmetric surface distance to the input, and the
-  // larger of the two.
+  // larger of the two (src/diff/web_error.h, diff::Diff).
   double vertex_deviation = 0;
   double hausdorff = 0;
   double max_error_achieved = 0;
@@ -49,12 +49,12 @@ struct PublishReport {
   double seconds = 0;
 };
 
-// Publishes `input` as the format of `extension` (".glb" or ".drc"): returns the file's bytes
-// and fills `report`. Losses are warned in `diag` (the caller applies --strict).
-Result<std::vector<std::uint8_t>> Publish(const model::Asset& input, const std::string& extension,
+// Publishes `input` in the web format of `output` (a path, or just its extension: ".glb" or
+// ".drc"), written and decoded again through the format registry: returns the file's bytes
+// and fills `report`. Losses are warned in `diag` (the caller applies the strict rule, see
+// WriteOutput). Options the format cannot honour fail before any work.
+Result<std::vector<std::uint8_t>> Publish(const model::Asset& input, const std::string& output,
                                           const PublishOptions& options, Diagnostics& diag,
                                           PublishReport& report);
 
-std::string ReportJson(const PublishReport& report);
-
-}  // namespace meshpress::publish
+}  // namespace meshpress::pipeline

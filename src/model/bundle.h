@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The multi-file asset of a job: its meshes, each with the file it came from, and every
+// reference a part makes to another file, with what it resolved to.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "src/model/asset.h"
+
+namespace meshpress::model {
+
+// The file a mesh was read from.
+struct SourceFile {
+  std::filesystem::path path;  // as the caller named it
+  std::string format;          // plug-in id: "ogre-mesh", "3ds", ...
+};
+
+struct BundleMesh {
+  SourceFile file;
+  Asset asset;
+};
+
+enum class ReferenceKind : std::uint8_t {
+  kSkeleton,        // an Ogre .skeleton (M_MESH_SKELETON_LINK)
+  kMaterialScript,  // an Ogre .material script
+  kTexture,         // an image a material names
+  kMesh,            // a mesh a scene names
+};
+
+// How a referenced name was matched to a file: the leniencies Ogre's resource locations (and
+// the file systems of old exporters) allow, so that a caller can say which one was needed.
+// All false with a path: found under exactly its name.
+struct Resolution {
+  bool letter_case = false;  // a file whose name differs in letter case only
+  bool backslashes = false;  // the name's '\' read as '/' (old Windows exports)
+  bool base_name = false;    // the name's folders dropped: its last component alone
+  bool exact() const { return !letter_case && !backslashes && !base_name; }
+  bool operator==(const Resolution&) const = default;
+};
+
+// A name one part of a mesh gives to another file.
+struct Reference {
+  ReferenceKind kind = ReferenceKind::kSkeleton;
+  std::string name;      // as written in the file
+  std::size_t mesh = 0;  // index in Bundle::meshes of the mesh whose part made it
+  std::string part;      // that part, in Warning::part's words: "skeleton", "materials"...
+  std::optional<std::filesystem::path> path;  // the file it resolved to; none: not found
+  Resolution resolution;                      // how `path` was found
+};
+
+struct Bundle {
+  std::vector<BundleMesh> meshes;  // one per mesh file of the job (one today)
+  std::vector<Reference> references;
+};
+
+}  // namespace meshpress::model

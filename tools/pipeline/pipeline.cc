@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The jobs: each one loads, runs its step and saves, and stops at the first failure.
+#include "tools/pipeline/pipeline.h"
+
+#include <stb/stb_image_write.h>
+
+#include <vector>
+
+#include "src/base/file_io.h"
+#include "src/diff/render.h"
+#include "src/diff/surface.h"
+#include "src/model/vertex_format.h"
+#include "tools/pipeline/report_json.h"
+
+namespace meshpress::pipeline {
+namespace {
+
+void PngSink(void* context, void* data, int size) {
+  auto* out = static_cast<std::vector<std::uint8_t>*>(context);
+  const auto* p = static_cast<const std::uint8_t*>(data);
+  out->insert(out->end(), p, p + size);
+}
+
+Status WritePng(const std::string& path, const diff::Image& img) {
+  std::vector<std::uint8_t> png;
+  if (stbi_write_png_to_func(&PngSink, &png, img.width, img.height, 3, img.rgb.data(),
+                             img.width * 3) == 0)
+    return Status(ErrorCode::kIoError, "cannot encode the PNG");
+  return WriteFileAtomic(path, png);
+}
+
+}  // namespace
+
+bool Outcome::Check(Status s, Step at) {
+  if (s.ok()) return true;
+  status = std::move(s);
+  step = at;
+  return false;
+}
+
+PresentParts Present(const model::Asset& a) {
+  PresentParts p;
+  p.lod = a.lod.has_value();
+  p.edge_lists = a.edge_lists.has_value();
+  p.poses = a.poses && !a.poses->empty();
+  p.animations = a.animations && !a.animations->empty();
+  p.bone_assignments = !a.shared_bone_assignments.empty();
+  for (const model::SubMesh& sm : a.submeshes)
+    p.bone_assignments = p.bone_assignments || !sm.bone_assignments.empty();
+  p.skeleton = a.skeleton.has_value();
+  p.shared_geometry = a.shared_geometry.has_value();
+  return p;
+}
+
+std::string Declaration(const model::VertexData& vd) {
+  std::string s;
+  for (const model::VertexElement& e : vd.elements) {
+    if (!s.empty()) s += ' ';
+    s += std::string(model::SemanticName(e.semantic));
+    if (e.semantic == model::kTexCoord) s += std::to_string(e.index);
+    s += ':';
+    s += std::string(model::TypeInfo(e.type).name);
+  }
+  return s;
+}
+
+InfoResult Info(const InfoRequest& request) {
+  InfoResult r;
+  Result<model::Bundle> bundle = Load(request.input, r.outcome.diagnostics);
+  if (r.outcome.Check(bundle.status(), Step::kLoad)) r.bundle = std::move(bundle).value();
+  return r;
+}
+
+ConvertResult Convert(const ConvertRequest& request) {
+  ConvertResult r;
+  Diagnostics& diag = r.outcome.diagnostics;
+  Result<model::Bundle> bundle = Load(request.input, diag);
+  if (!r.outcome.Check(bundle.status(), Step::kLoad)) return r;
+  r.outcome.Check(Save(bundle->meshes[0].asset, request.output, diag), Step::kSave);
+  return r;
+}
+
+RecordsResult Records(const RecordsRequest& request) {
+  RecordsResult r;
+  Result<model::Bundle> bundle = Load(request.input, r.outcome.diagnostics);
+  if (!r.outcome.Check(bundle.status(), Step::kLoad)) return r;
+  r.bundle = std::move(bundle).value();
+  // The records point into the asset's vertex buffers: built on the asset where it stays.
+  Result<records::AssetRecords> rec =
+      records::BuildRecords(r.bundle.meshes[0].asset, request.options);
+  if (r.outcome.Check(rec.status(), Step::kProcess)) r.records = std::move(rec).value();
+  return r;
+}
+
+OptimizeResult Optimize(const OptimizeRequest& request) {
+  OptimizeResult r;
+  Diagnostics& diag = r.outcome.diagnostics;
+  Result<model::Bundle> bundle = Load(request.input, diag);
+  if (!r.outcome.Check(bundle.status(), Step::kLoad)) return r;
+  model::Asset& asset = bundle->meshes[0].asset;
+  Result<merge::MergeReport> report = merge::Optimize(asset, request.options, diag);
+  if (!r.outcome.Check(report.status(), Step::kProcess)) return r;
+  r.report = std::move(report).value();
+  if (!r.outcome.Check(Save(asset, request.output, diag), Step::kSave)) return r;
+  if (!request.report_path.empty())
+    r.outcome.Check(WriteText(request.report_path, OptimizeReportJson(r.report)), Step::kSave);
+  return r;
+}
+
+DiffResult Diff(const DiffRequest& request) {
+  DiffResult r;
+  Diagnostics& diag = r.outcome.diagnostics;
+  Result<model::Bundle> a = Load(request.a, diag);
+  if (!r.outcome.Check(a.status(), Step::kLoad)) return r;
+  Result<model::Bundle> b = Load(request.b, diag);
+  if (!r.outcome.Check(b.status(), Step::kLoad)) return r;
+  const model::Asset& asset_a = a->meshes[0].asset;
+  const model::Asset& asset_b = b->meshes[0].asset;
+  r.report = diff::Diff(asset_a, asset_b, request.options);
+  r.compared = true;
+  if (!request.image_path.empty()) {
+    const diff::Image img =
+        diff::RenderComparison(diff::BuildSurface(asset_a), diff::BuildSurface(asset_b));
+    r.outcome.Check(WritePng(request.image_path, img), Step::kSave);
+  }
+  return r;
+}
+
+PublishResult Publish(const PublishRequest& request) {
+  PublishResult r;
+  Diagnostics& diag = r.outcome.diagnostics;
+  Result<model::Bundle> bundle = Load(request.input, diag);
+  if (!r.outcome.Check(bundle.status(), Step::kLoad)) return r;
+  Result<std::vector<std::uint8_t>> bytes =
+      Publish(bundle->meshes[0].asset, request.output, request.options, diag, r.report);
+  if (!r.outcome.Check(bytes.status(), Step::kProcess)) return r;
+  if (!r.outcome.Check(WriteOutput(request.output, *bytes, request.strict, diag), Step::kSave))
+    return r;
+  if (!request.report_path.empty())
+    r.outcome.Check(WriteText(request.report_path, PublishReportJson(r.report)), Step::kSave);
+  return r;
+}
+
+}  // namespace meshpress::pipeline

@@ -1,0 +1,270 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The JSON builders; their key order and number formatting are part of the documented output.
+#include "tools/pipeline/report_json.h"
+
+#include "src/base/json.h"
+#include "src/model/vertex_format.h"
+#include "tools/pipeline/pipeline.h"
+
+namespace meshpress::pipeline {
+namespace {
+
+void JsonVec(JsonWriter& j, const char* key, const diff::Vec3& v) {
+  j.BeginArray(key);
+  for (double x : v) j.Double("", x);
+  j.EndArray();
+}
+
+}  // namespace
+
+std::string OptimizeReportJson(const merge::MergeReport& r) {
+  JsonWriter j;
+  j.BeginObject();
+  j.UInt("triangles_before", r.triangles_before);
+  j.UInt("triangles_after", r.triangles_after);
+  j.UInt("vertices_before", r.vertices_before);
+  j.UInt("vertices_after", r.vertices_after);
+  j.UInt("lower_bound_triangles", r.lower_bound_triangles);
+  j.UInt("regions", r.regions);
+  j.UInt("regions_merged", r.regions_merged);
+  j.UInt("regions_unchanged", r.regions_unchanged);
+  j.BeginArray("regions_skipped");
+  for (const merge::SkippedRegion& s : r.regions_skipped) {
+    j.BeginObject();
+    j.UInt("submesh", s.submesh);
+    j.UInt("region", s.region);
+    j.UInt("triangles", s.triangles);
+    j.String("reason", s.reason);
+    j.EndObject();
+  }
+  j.EndArray();
+  j.BeginArray("submeshes_skipped");
+  for (const merge::SkippedSubmesh& s : r.submeshes_skipped) {
+    j.BeginObject();
+    j.UInt("submesh", s.submesh);
+    j.String("reason", s.reason);
+    j.EndObject();
+  }
+  j.EndArray();
+  j.Double("max_deviation", r.max_deviation);
+  j.Double("seconds", r.seconds);
+  j.EndObject();
+  return j.str() + "\n";
+}
+
+std::string PublishReportJson(const PublishReport& r) {
+  JsonWriter j;
+  j.BeginObject();
+  j.String("format", r.format);
+  j.Bool("draco", r.draco);
+  j.Bool("optimized", r.optimize.has_value());
+  if (r.optimize) {
+    j.BeginObject("optimize");
+    j.UInt("triangles_before", r.optimize->triangles_before);
+    j.UInt("triangles_after", r.optimize->triangles_after);
+    j.UInt("vertices_before", r.optimize->vertices_before);
+    j.UInt("vertices_after", r.optimize->vertices_after);
+    j.UInt("lower_bound_triangles", r.optimize->lower_bound_triangles);
+    j.UInt("regions_skipped", r.optimize->regions_skipped.size());
+    j.EndObject();
+  }
+  j.UInt("triangles", r.triangles);
+  j.UInt("vertices", r.vertices);
+  j.UInt("bytes", r.bytes);
+  j.Double("diagonal", r.diagonal);
+  j.Double("max_error_requested", r.max_error_requested);
+  j.Double("max_error_achieved", r.max_error_achieved);
+  j.Double("vertex_deviation", r.vertex_deviation);
+  j.Double("hausdorff", r.hausdorff);
+  j.BeginArray("meshes");
+  for (const PublishedMesh& m : r.meshes) {
+    j.BeginObject();
+    j.String("name", m.name);
+    j.String("material", m.material);
+    j.UInt("triangles", m.triangles);
+    j.EndObject();
+  }
+  j.EndArray();
+  j.BeginArray("materials");
+  for (const std::string& m : r.materials) j.String("", m);
+  j.EndArray();
+  j.BeginArray("warnings");
+  for (const Warning& w : r.warnings) {
+    j.BeginObject();
+    j.String("part", w.part);
+    j.String("message", w.message);
+    j.Bool("loss", w.loss);
+    j.EndObject();
+  }
+  j.EndArray();
+  j.Double("seconds", r.seconds);
+  j.EndObject();
+  return j.str();
+}
+
+std::string DiffJson(const std::string& a, const std::string& b, const diff::DiffReport& r) {
+  JsonWriter j;
+  j.BeginObject();
+  j.String("a", a);
+  j.String("b", b);
+  j.Bool("equivalent", r.equivalent);
+  j.Bool("geometry_equivalent", r.geometry_equivalent);
+  j.Double("tolerance", r.tolerance);
+  j.Double("diagonal", r.diagonal);
+  j.Double("hausdorff", r.hausdorff);
+  j.Double("hausdorff_a_to_b", r.hausdorff_ab);
+  j.Double("hausdorff_b_to_a", r.hausdorff_ba);
+  j.Double("mean_a_to_b", r.mean_ab);
+  j.Double("mean_b_to_a", r.mean_ba);
+  j.Double("area_a", r.area_a);
+  j.Double("area_b", r.area_b);
+  JsonVec(j, "min_a", r.min_a);
+  JsonVec(j, "max_a", r.max_a);
+  JsonVec(j, "min_b", r.min_b);
+  JsonVec(j, "max_b", r.max_b);
+  if (r.volume_a)
+    j.Double("volume_a", *r.volume_a);
+  else
+    j.Null("volume_a");
+  if (r.volume_b)
+    j.Double("volume_b", *r.volume_b);
+  else
+    j.Null("volume_b");
+  j.Double("uv_deviation", r.uv);
+  j.Double("normal_deviation", r.normal);
+  j.Double("colour_deviation", r.colour);
+  j.UInt("queries", r.queries);
+  j.BeginObject("worst");
+  j.Bool("found", r.worst.found);
+  j.String("side", std::string(1, r.worst.side));
+  j.UInt("submesh", r.worst.submesh);
+  j.UInt("triangle", r.worst.triangle);
+  JsonVec(j, "position", r.worst.position);
+  j.Double("distance", r.worst.distance);
+  j.EndObject();
+  j.BeginArray("structure");
+  for (const diff::StructuralChange& c : r.structure) {
+    j.BeginObject();
+    j.String("change", c.what);
+    j.Bool("significant", c.significant);
+    j.EndObject();
+  }
+  j.EndArray();
+  j.BeginArray("submeshes");
+  for (const diff::SubmeshDiff& s : r.submeshes) {
+    j.BeginObject();
+    j.String("material_a", s.material_a);
+    j.String("material_b", s.material_b);
+    j.UInt("triangles_a", s.triangles_a);
+    j.UInt("triangles_b", s.triangles_b);
+    j.Double("area_a", s.area_a);
+    j.Double("area_b", s.area_b);
+    j.Double("hausdorff", s.hausdorff);
+    j.Double("uv_deviation", s.uv);
+    j.Double("normal_deviation", s.normal);
+    j.Double("colour_deviation", s.colour);
+    j.EndObject();
+  }
+  j.EndArray();
+  j.EndObject();
+  return j.str();
+}
+
+std::string InfoJson(const std::string& path, const model::Asset& a) {
+  model::AssetStats stats = model::ComputeStats(a);
+  PresentParts p = Present(a);
+  JsonWriter j;
+  j.BeginObject();
+  j.String("file", path);
+  j.String("format", a.source.format);
+  j.String("version", a.source.version);
+  j.String("endian", a.source.byte_order == ByteOrder::kBig ? "big" : "little");
+  j.UInt("triangles", stats.triangles);
+  j.UInt("vertices", stats.vertices);
+  if (a.shared_geometry) {
+    j.BeginObject("shared_geometry");
+    j.UInt("vertices", a.shared_geometry->vertex_count);
+    j.String("declaration", Declaration(*a.shared_geometry));
+    j.EndObject();
+  }
+  j.BeginArray("submeshes");
+  for (const model::SubMesh& sm : a.submeshes) {
+    const model::VertexData* g = a.GeometryOf(sm);
+    j.BeginObject();
+    j.String("material", sm.material);
+    j.String("operation", model::OperationName(sm.operation_or_default()));
+    j.UInt("triangles", model::TriangleCount(sm, a));
+    j.UInt("indices", sm.index.indices.size());
+    j.Bool("indices_32bit", sm.index.is_32bit);
+    j.UInt("vertices", g ? g->vertex_count : 0);
+    j.Bool("shared_vertices", sm.use_shared_vertices);
+    if (sm.geometry) j.String("declaration", Declaration(*sm.geometry));
+    j.UInt("bone_assignments", sm.bone_assignments.size());
+    j.EndObject();
+  }
+  j.EndArray();
+  j.BeginObject("present");
+  j.Bool("lod", p.lod);
+  j.Bool("edge_lists", p.edge_lists);
+  j.Bool("poses", p.poses);
+  j.Bool("animations", p.animations);
+  j.Bool("bone_assignments", p.bone_assignments);
+  j.Bool("skeleton", p.skeleton);
+  j.Bool("shared_geometry", p.shared_geometry);
+  j.Bool("bounds", a.bounds.has_value());
+  j.Bool("submesh_names", a.submesh_names.has_value());
+  j.Bool("extremes", !a.extremes.empty());
+  j.EndObject();
+  if (a.lod) j.UInt("lod_levels", a.lod->num_levels);
+  if (a.skeleton) j.String("skeleton", *a.skeleton);
+  if (a.poses) j.UInt("poses", a.poses->size());
+  if (a.animations) j.UInt("animations", a.animations->size());
+  j.UInt("unknown_chunks", a.opaque_chunks.size());
+  j.EndObject();
+  return j.str();
+}
+
+std::string RecordsJson(const std::string& path, const model::Asset& asset,
+                        const records::AssetRecords& rec) {
+  JsonWriter j;
+  j.BeginObject();
+  j.String("file", path);
+  j.BeginArray("submeshes");
+  for (const records::TriangleRecordSet& set : rec.submeshes) {
+    j.BeginObject();
+    j.UInt("submesh", set.submesh);
+    j.String("material", asset.submeshes[set.submesh].material);
+    if (!set.skip_reason.empty()) j.String("skipped", set.skip_reason);
+    j.UInt("records", set.records.size());
+    j.UInt("group1", set.group1.size());
+    j.UInt("group2", set.group2.size());
+    j.UInt("regions", set.regions.size());
+    j.BeginArray("region_list");
+    for (std::uint32_t r = 0; r < set.regions.size(); ++r) {
+      j.BeginObject();
+      j.UInt("id", r);
+      j.BeginArray("records");
+      for (std::uint32_t t : set.regions[r]) j.UInt("", t);
+      j.EndArray();
+      j.BeginArray("boundary_loops");
+      for (const auto& loop : records::BoundaryLoops(set, r)) {
+        j.BeginArray();
+        for (std::uint32_t p : loop) {
+          j.BeginArray();
+          for (double c : rec.positions[p]) j.Double("", c);
+          j.EndArray();
+        }
+        j.EndArray();
+      }
+      j.EndArray();
+      j.EndObject();
+    }
+    j.EndArray();
+    j.EndObject();
+  }
+  j.EndArray();
+  j.EndObject();
+  return j.str();
+}
+
+}  // namespace meshpress::pipeline
