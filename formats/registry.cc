@@ -49,7 +49,8 @@ Result<model::Asset> ReadOgreXml(std::span<const std::uint8_t> bytes, Diagnostic
 Status CheckOgreXml(const WriteOptions& options) {
   if (!options.version.empty() || options.byte_order)
     return Status(ErrorCode::kUnsupported,
-                  "--format-version and --endian apply to binary .mesh output, not XML");
+                  "a format version and byte order apply to binary .mesh output, not XML")
+        .About(Setting::kVersionOrByteOrder);
   return Status();
 }
 
@@ -91,7 +92,8 @@ draco_io::WebWriteOptions WebOptions(const WriteOptions& options) {
 Status RejectBinaryOptions(const WriteOptions& options, const char* what) {
   if (!options.version.empty() || options.byte_order)
     return Status(ErrorCode::kUnsupported,
-                  std::string("--format-version and --endian do not apply to ") + what);
+                  std::string("a format version and byte order do not apply to ") + what)
+        .About(Setting::kVersionOrByteOrder);
   return Status();
 }
 
@@ -103,7 +105,8 @@ Result<model::Asset> ReadDrc(std::span<const std::uint8_t> bytes, Diagnostics& d
 Status CheckDrc(const WriteOptions& options) {
   RETURN_IF_ERROR(RejectBinaryOptions(options, ".drc"));
   if (!options.draco)
-    return Status(ErrorCode::kUnsupported, "a .drc file is always Draco-compressed (--no-draco)");
+    return Status(ErrorCode::kUnsupported, "a .drc file is always Draco-compressed")
+        .About(Setting::kDraco);
   return Status();
 }
 

@@ -95,6 +95,14 @@ TEST(PipelineIo, FailuresSayWhatAndWhere) {
   pipeline::SaveRequest unknown;
   unknown.path = (dir / "o.unknown").string();
   EXPECT_EQ(pipeline::Save(model::Asset{}, unknown, diag).code(), ErrorCode::kUnsupported);
+  // Options the format cannot honour are named as the setting they are, not as a flag.
+  pipeline::SaveRequest xml;
+  xml.path = (dir / "o.mesh.xml").string();
+  xml.options.version = "1.8";
+  Status s = pipeline::Save(model::Asset{}, xml, diag);
+  EXPECT_EQ(s.code(), ErrorCode::kUnsupported);
+  EXPECT_EQ(s.setting(), Setting::kVersionOrByteOrder);
+  EXPECT_EQ(s.message().find("--"), std::string::npos) << s.message();
   EXPECT_EQ(Listing(dir.path()), std::vector<std::string>{"cut.mesh"});
 }
 
@@ -239,6 +247,7 @@ TEST(PipelinePublish, RefusesBeforeAnyWork) {
   request.options.draco = false;
   pipeline::PublishResult r = pipeline::Publish(request);
   EXPECT_EQ(r.outcome.status.code(), ErrorCode::kUnsupported);
+  EXPECT_EQ(r.outcome.status.setting(), Setting::kDraco);
   EXPECT_EQ(r.outcome.step, pipeline::Step::kProcess);
   EXPECT_TRUE(r.outcome.diagnostics.empty());  // not optimized, not written
   EXPECT_FALSE(r.report.optimize);

@@ -180,8 +180,9 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
   while (bits <= 30 && std::ldexp(1.0, bits) - 1 < std::ceil(extent / spacing)) ++bits;
   if (bits > 30)
     return Status(ErrorCode::kUnsupported,
-                  "--max-error " + std::to_string(max_error) +
-                      " needs more than 30 quantization bits for this model's extent");
+                  "a largest position error of " + std::to_string(max_error) +
+                      " needs more than 30 quantization bits for this model's extent")
+        .About(Setting::kMaxError);
   const float range = static_cast<float>(spacing * (std::ldexp(1.0, bits) - 1));
 
   draco_io::Quantization q;

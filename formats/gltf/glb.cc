@@ -63,8 +63,9 @@ Result<Grid> SceneGrid(const std::vector<draco_io::SubmeshMesh>& parts, double s
   while (g.bits <= 30 && std::ldexp(1.0, g.bits) - 1 < std::ceil(extent / spacing)) ++g.bits;
   if (g.bits > 30)
     return Status(ErrorCode::kUnsupported,
-                  "--max-error " + std::to_string(max_error) +
-                      " needs more than 30 quantization bits for this model's extent");
+                  "a largest position error of " + std::to_string(max_error) +
+                      " needs more than 30 quantization bits for this model's extent")
+        .About(Setting::kMaxError);
   const double range = spacing * (std::ldexp(1.0, g.bits) - 1);
   for (int k = 0; k < 3; ++k) {
     g.lo[k] = static_cast<float>(origin[k]);

@@ -174,12 +174,13 @@ Status Reader::Close() {
                        " but its content is " + std::to_string(parsed) + " bytes";
     if (exact()) {
       frames_.push_back(f);  // report the chunk itself in the path
-      Status s = ErrorAt(f.start, what + (f.start + std::uint64_t{f.declared} > in_.size()
-                                              ? " (the file is truncated or corrupt)"
-                                              : " (corrupt file, or written by a tool that "
-                                                "stores wrong lengths: try --ignore-lengths)"));
+      const bool truncated = f.start + std::uint64_t{f.declared} > in_.size();
+      Status s = ErrorAt(f.start, what + (truncated ? " (the file is truncated or corrupt)"
+                                                    : " (corrupt file, or written by a tool that "
+                                                      "stores wrong lengths)"));
       frames_.pop_back();
-      return s;
+      if (truncated) return s;
+      return std::move(s).About(Setting::kIgnoreLengths);
     }
     if (length_mismatches_++ == 0) first_mismatch_ = Location(f.start) + ": " + what;
   }

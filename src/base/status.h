@@ -16,7 +16,17 @@ enum class ErrorCode : std::uint8_t {
   kIoError,       // a file could not be read (exit 2) or written (exit 4)
   kUnsupported,   // valid input, but something we cannot process (exit 3)
   kProcessing,    // an algorithm failed (exit 3)
-  kStrict,        // a warning turned into an error by --strict (exit 5)
+  kStrict,        // a warning turned into an error by the caller's strict mode (exit 5)
+};
+
+// The caller's setting a failure concerns, so that a front end can name its own control for
+// it (the CLI its flag) while the message stays in the library's terms.
+enum class Setting : std::uint8_t {
+  kNone = 0,
+  kIgnoreLengths,       // formats::ReadOptions::ignore_lengths would read the file by content
+  kVersionOrByteOrder,  // formats::WriteOptions::version / byte_order, where they do not apply
+  kDraco,               // formats::WriteOptions::draco, off where compression cannot be
+  kMaxError,            // formats::WriteOptions::max_error, too small for the model
 };
 
 // A failure with a human message. `location` names where in the input the problem is:
@@ -32,6 +42,12 @@ class [[nodiscard]] Status {
   ErrorCode code() const { return code_; }
   const std::string& message() const { return message_; }
   const std::string& location() const { return location_; }
+  Setting setting() const { return setting_; }
+  // The same failure with `setting` named (see Setting).
+  Status About(Setting setting) && {
+    setting_ = setting;
+    return std::move(*this);
+  }
   // The same failure at another location (a caller adding the file it read, say).
   Status At(std::string location) const {
     Status s = *this;
@@ -45,6 +61,7 @@ class [[nodiscard]] Status {
   ErrorCode code_ = ErrorCode::kOk;
   std::string message_;
   std::string location_;
+  Setting setting_ = Setting::kNone;
 };
 
 inline Status InvalidInput(std::string message, std::string location = {}) {

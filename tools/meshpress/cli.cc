@@ -1,11 +1,32 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The input options, and how every command ends: warnings, the error, the exit code.
+// The input options, and how every command ends: warnings, the error with its flag, the exit
+// code.
 #include "tools/meshpress/cli.h"
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
 namespace meshpress::cli {
+namespace {
+
+// The flag a library setting is, as the end of an error message.
+const char* FlagOf(Setting setting) {
+  switch (setting) {
+    case Setting::kNone:
+      return "";
+    case Setting::kIgnoreLengths:
+      return "; try --ignore-lengths";
+    case Setting::kVersionOrByteOrder:
+      return " (--format-version, --endian)";
+    case Setting::kDraco:
+      return " (--no-draco)";
+    case Setting::kMaxError:
+      return " (--max-error)";
+  }
+  return "";
+}
+
+}  // namespace
 
 void AddInputOptions(CLI::App* cmd, InputOptions& input) {
   cmd->add_flag("--ignore-lengths", input.ignore_lengths,
@@ -49,9 +70,11 @@ int Finish(const pipeline::Outcome& outcome, ErrorExits rule) {
                  w.message.c_str());
   const Status& s = outcome.status;
   if (s.ok()) return kExitOk;
-  std::fprintf(stderr, "meshpress: error: %s%s\n",
+  // The libraries name no flag: a strict refusal gets --strict's name, a failure about one of
+  // their settings the flag that sets it.
+  std::fprintf(stderr, "meshpress: error: %s%s%s\n",
                s.code() == ErrorCode::kStrict ? "refused under --strict: " : "",
-               s.ToString().c_str());
+               s.ToString().c_str(), FlagOf(s.setting()));
   return rule == ErrorExits::kAllInput ? kExitInput : ExitCodeOf(s, outcome.step);
 }
 

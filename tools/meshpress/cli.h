@@ -44,8 +44,8 @@ enum class ErrorExits { kByKind, kAllInput };
 int ExitCodeOf(const Status& status, pipeline::Step step);
 
 // Ends a command: prints every warning of the job once ("meshpress: warning: [part] ...",
-// notes as "note"), then its error if it failed ("meshpress: error: ..."), and returns the
-// exit code; kExitOk when it succeeded.
+// notes as "note"), then its error if it failed ("meshpress: error: ...", with the flag that
+// the library's setting is about), and returns the exit code; kExitOk when it succeeded.
 int Finish(const pipeline::Outcome& outcome, ErrorExits rule = ErrorExits::kByKind);
 
 void AddConvertCommand(CLI::App& app, int& exit_code);
