@@ -35,7 +35,7 @@ include(cmake/layers.cmake)
 # MESHPRESS_TOOLS says.
 add_subdirectory(src)
 add_subdirectory(formats)
-# add_subdirectory(tools/pipeline)
+add_subdirectory(tools/pipeline)
 if(MESHPRESS_TOOLS OR MESHPRESS_FUZZ OR MESHPRESS_BENCH)
   add_subdirectory(tools)
 endif()

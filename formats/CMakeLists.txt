@@ -18,12 +18,7 @@ meshpress_layer(formats FOLDERS formats DEPENDS model base
     draco/draco_mesh.cc
     drc/drc.cc
     gltf/glb.cc
-    gltf/glb_check.cc
-    publish.cc)
-# TEMPORARY, the one upward link: publish.{h,cc} run the optimizer and the diff, and
-# draco/draco_mesh.cc calls records::SubmeshTriangles. Both go away in issue #16 (publish
-# moves to tools/pipeline, SubmeshTriangles becomes the model's Faces); then delete this.
-target_link_libraries(meshpress_formats PUBLIC meshpress::optimize meshpress::diff)
+    gltf/glb_check.cc)
 
 # Ogre XML: tinyxml2 and fast_float. Web (.drc, .glb): Debian's shared libdraco, whose glTF
 # headers include Eigen and tinygltf; the glTF JSON through nlohmann_json. The header-only

@@ -37,7 +37,7 @@ meshpress_layer(diff FOLDERS src/diff DEPENDS model base
     diff/diff.cc
     diff/render.cc
     diff/surface.cc
-    diff/vertex_deviation.cc)
+    diff/web_error.cc)
 
 # The optimizer's loops (records, merge, the triangulation, the vertex removal it ends with)
 # run 2-8% faster at -O3 than at RelWithDebInfo's -O2 (docs/benchmarks.md, optimizer section);

@@ -63,13 +63,25 @@ if(TARGET lib3ds_oracle)
   add_dependencies(max3ds_tests lib3ds_oracle)
 endif()
 meshpress_test(optimizer_tests COST 30 optimizer_test.cc optimizer_corpus_test.cc)
-target_link_libraries(optimizer_tests PRIVATE meshpress_samples)
+target_link_libraries(optimizer_tests PRIVATE meshpress_samples meshpress::pipeline)
 # Web delivery: .drc/.glb, publish; draco_decoder, assimp and draco_transcoder as clients.
 meshpress_test(web_tests COST 50 web_test.cc)
 # The Draco encoder test calls Draco directly, and reads the glTF JSON.
-target_link_libraries(web_tests PRIVATE meshpress_samples draco::draco Eigen3::Eigen
-  nlohmann_json::nlohmann_json)
+target_link_libraries(web_tests PRIVATE meshpress_samples meshpress::pipeline draco::draco
+  Eigen3::Eigen nlohmann_json::nlohmann_json)
 add_dependencies(web_tests meshpress)
+
+# The pipeline layer; publish's reported error is also compared with tools/bench/glb_error's
+# measurement when that benchmark tool is built.
+meshpress_test(pipeline_tests COST 20 pipeline_test.cc)
+target_link_libraries(pipeline_tests PRIVATE meshpress::pipeline nlohmann_json::nlohmann_json)
+if(TARGET glb_error)
+  target_compile_definitions(pipeline_tests PRIVATE MESHPRESS_GLB_ERROR="$<TARGET_FILE:glb_error>")
+  add_dependencies(pipeline_tests glb_error)
+else()
+  target_compile_definitions(pipeline_tests PRIVATE MESHPRESS_GLB_ERROR="")
+  message(STATUS "tools/bench/glb_error is not built: pipeline_tests skips its comparison")
+endif()
 
 # The layer table (tools/check_includes.py): the tree passes, and a wrong include planted
 # into a copy of it is named.

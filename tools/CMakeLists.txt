@@ -16,7 +16,7 @@ if(MESHPRESS_TOOLS)
   # file's.
   set_target_properties(meshpress PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   target_link_libraries(meshpress PRIVATE meshpress::meshpress meshpress::warnings
-    meshpress::sanitize CLI11::CLI11 PkgConfig::STB)
+    meshpress::sanitize CLI11::CLI11)
 endif()
 
 if(MESHPRESS_FUZZ)

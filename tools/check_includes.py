@@ -14,9 +14,9 @@ import re
 import sys
 from pathlib import Path
 
-# The layer table (docs: the target design of issue #16), by folder prefix; the first
-# matching prefix wins, so the more specific ones come first. A layer may include itself
-# and the layers it lists. records and merge are one target (optimize) but two rungs:
+# The layer table (docs/architecture.md, "Layers and who may include whom"), by folder
+# prefix; the first matching prefix wins, so the more specific ones come first. A layer may
+# include itself and the layers it lists. records and merge are one target (optimize) but two rungs:
 # merge uses records, never the other way.
 LAYERS = [
     ("base", ["src/base/"], []),
@@ -47,15 +47,10 @@ CGAL_FILES = {"src/merge/triangulate.cc", "src/geometry/triangulate.cc"}
 POSIX = re.compile(r"^(sys/[a-z_]+|unistd|fcntl|errno|pthread)\.h$")
 STANDARD = re.compile(r"^[a-z_0-9]+$")  # <vector>, <cstdint>: no extension, no folder
 
-# Arrows that exist today and are being removed on other branches of issue #16. Each entry
-# is (file, included header, why); an entry that no longer matches an include is reported,
-# so that the list only shrinks. The lead empties it when the branches are merged.
-KNOWN = [
-    ("formats/publish.h", "src/merge/merge.h",
-     "publish moves to tools/pipeline/"),
-    ("formats/publish.cc", "src/diff/diff.h",
-     "publish moves to tools/pipeline/"),
-]
+# Arrows allowed against the table for a while, each as (file, included header, why); an
+# entry that no longer matches an include is reported, so that the list only shrinks. Empty:
+# keep it so.
+KNOWN = []
 
 SCANNED = ["src", "formats", "tools", "samples"]
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')

@@ -15,8 +15,9 @@ namespace meshpress::merge {
 
 struct MergeOptions {
   // Both 0: merge only what is exactly planar in the stored coordinates. Otherwise
-  // near-planar regions (see records::RecordOptions) merge and the report gives the
-  // largest deviation introduced.
+  // near-planar regions (see records::RecordOptions; one given alone leaves the other
+  // unbounded, records::RecordOptions::Resolved) merge and the report gives the largest
+  // deviation introduced.
   double angle_degrees = 0;
   double distance = 0;
   int threads = 0;  // 0: one per core (big meshes only; the result does not depend on it)
@@ -53,8 +54,5 @@ struct MergeReport {
 // Optimizes `asset` in place. Unchanged when nothing can merge (byte-identical output).
 // Warnings: dropped edge lists / LOD levels. Cost O(t log t) for t triangles.
 Result<MergeReport> Optimize(model::Asset& asset, const MergeOptions& options, Diagnostics& diag);
-
-// The report as JSON (the `--report` file).
-std::string ReportJson(const MergeReport& report);
 
 }  // namespace meshpress::merge

@@ -203,7 +203,8 @@ void BuildSubmeshRecords(const model::Asset& asset, std::uint32_t s, const Copla
 
 }  // namespace
 
-Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions& options) {
+Result<AssetRecords> BuildRecords(const model::Asset& asset, const RecordOptions& requested) {
+  const RecordOptions options = requested.Resolved();
   AssetRecords out;
   BuildGeometryRecords(asset, out);
   const Coplanarity plane{options.exact(),
