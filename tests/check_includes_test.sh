@@ -50,8 +50,11 @@ expect_failure "planted includes" \
   'formats/registry.cc:2: not spelled from the repository root'
 
 # An allowed arrow that disappears leaves its KNOWN entry unused: reported, so the list
-# only shrinks.
+# only shrinks (an entry planted into a copy of the check, for an include the tree lacks).
 fresh_copy
-sed -i '/#include "src\/diff\/diff.h"/d' "$work/tree/formats/publish.cc"
+sed 's|^KNOWN = \[\]|KNOWN = [("formats/registry.cc", "src/diff/diff.h", "planted")]|' \
+  "$root/tools/check_includes.py" >"$work/check_includes.py"
+grep -q '"planted"' "$work/check_includes.py" || { echo "FAIL: cannot plant a KNOWN entry"; exit 1; }
+check="${PYTHON:-python3} $work/check_includes.py"
 expect_failure "an unused KNOWN entry" \
-  'KNOWN entry no longer needed (remove it): formats/publish.cc includes "src/diff/diff.h"'
+  'KNOWN entry no longer needed (remove it): formats/registry.cc includes "src/diff/diff.h"'
