@@ -200,6 +200,39 @@ TEST(RemoveVertices, CompactsTheBuffersAndRenumbersTheIndicesOfEverySubmeshUsing
             (std::vector<std::uint8_t>{0, 1, 2}));
 }
 
+TEST(RemoveVertices, KeepsTheOrderOfTheRestWhateverThePatternOfRemovedVertices) {
+  // Runs of kept vertices longer and shorter than the eight numbered at once, removed runs,
+  // single removed vertices and the last one; two buffers, one with bytes after the vertices.
+  const std::uint32_t n = 61;
+  std::vector<std::uint8_t> keep(n, 1);
+  for (std::uint32_t v : {0u, 9u, 10u, 11u, 20u, 22u, 24u, 25u, 40u, 60u}) keep[v] = 0;
+  std::vector<std::uint32_t> all(n);
+  for (std::uint32_t v = 0; v < n; ++v) all[v] = v;
+  Asset a = SharedAsset(n, {Indexed(kPointList, all)});
+  a.shared_geometry = Numbered(n, /*extra=*/5);
+  VertexBuffer second;  // one byte per vertex, its number (no element needs to read it)
+  second.bind_index = 1;
+  second.vertex_size = 1;
+  for (std::uint32_t v = 0; v < n; ++v) second.data.push_back(static_cast<std::uint8_t>(v));
+  a.shared_geometry->buffers.push_back(second);
+  std::erase_if(a.submeshes[0].index.indices, [&](std::uint32_t v) { return keep[v] == 0; });
+
+  RemovedVertices r = RemoveVertices(a, GeometryId::Shared(), keep);
+  EXPECT_EQ(r.removed, 10u);
+  const VertexData& vd = *a.shared_geometry;
+  ASSERT_EQ(vd.vertex_count, n - 10);
+  std::vector<std::uint32_t> expected;
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (keep[v]) expected.push_back(v);
+  for (std::uint32_t v = 0; v < vd.vertex_count; ++v) {
+    EXPECT_EQ(VertexAt(vd, v), expected[v]) << v;
+    EXPECT_EQ(vd.buffers[1].data[v], expected[v]) << v;
+  }
+  EXPECT_EQ(vd.buffers[0].data.size(), 12u * (n - 10) + 5);
+  EXPECT_EQ(vd.buffers[1].data.size(), n - 10);
+  for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(a.submeshes[0].index.indices[i], i);
+}
+
 TEST(RemoveVertices, RemapsBoneAssignmentsPosesAndMorphKeyframesAndDropsThoseOfRemovedVertices) {
   Asset a;
   SubMesh sm;

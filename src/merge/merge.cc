@@ -797,29 +797,27 @@ void Optimizer::Compact() {
       continue;
     // A vertex goes when it lost every use: it was a corner of a triangle Apply replaced (of
     // a merged region; every other triangle is kept as it was) and no triangle uses it now.
-    std::vector<std::uint8_t> may_go(vd->vertex_count, 0), keep(vd->vertex_count, 0);
+    std::vector<std::uint8_t> keep(vd->vertex_count, 1);
+    for (const RegionWork& w : work_) {
+      if (!w.has_result || w.failed || rec_.submeshes[w.submesh].target != t) continue;
+      const std::vector<std::uint32_t>& before = original_indices_[w.submesh];
+      for (std::uint32_t r : w.records)
+        for (std::size_t i = 3 * std::size_t{r}; i < 3 * std::size_t{r} + 3; ++i)
+          if (before[i] < vd->vertex_count) keep[before[i]] = 0;
+    }
     for (std::size_t s = 0; s < asset_.submeshes.size(); ++s) {
       const model::SubMesh& sm = asset_.submeshes[s];
       if (model::GeometryId::AddressedBy(sm, s) != geometry) continue;
       for (std::uint32_t v : sm.index.indices)
         if (v < vd->vertex_count) keep[v] = 1;
     }
-    for (const RegionWork& w : work_) {
-      if (!w.has_result || w.failed || rec_.submeshes[w.submesh].target != t) continue;
-      const std::vector<std::uint32_t>& before = original_indices_[w.submesh];
-      for (std::uint32_t r : w.records)
-        for (std::size_t i = 3 * std::size_t{r}; i < 3 * std::size_t{r} + 3; ++i)
-          if (before[i] < vd->vertex_count) may_go[before[i]] = 1;
-    }
     gone.reserve(gone.size() + vd->vertex_count);  // (reserved pages are not touched)
     const std::vector<std::uint32_t>& position = rec_.geometries[t].position;
     for (std::uint32_t v = 0; v < vd->vertex_count; ++v) {
-      if (may_go[v] && !keep[v]) {
-        gone.push_back(position[v]);
-      } else {
-        keep[v] = 1;
+      if (keep[v])
         alive[position[v]] = 1;
-      }
+      else
+        gone.push_back(position[v]);
     }
     lod_dropped = model::RemoveVertices(asset_, geometry, keep).lod_dropped || lod_dropped;
   }

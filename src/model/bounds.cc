@@ -7,28 +7,6 @@
 
 namespace meshpress::model {
 
-void PositionBox::AddFloat(double x, double y, double z) {
-  // (Floats held in doubles compare as they do as floats; the sum is a float's.)
-  const float f[3] = {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)};
-  for (int k = 0; k < 3; ++k) {
-    lo_[k] = std::min(lo_[k], static_cast<double>(f[k]));
-    hi_[k] = std::max(hi_[k], static_cast<double>(f[k]));
-  }
-  radius2_ = std::max(radius2_, static_cast<double>(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]));
-}
-
-Bounds PositionBox::ToBounds() const {
-  Bounds b;
-  for (int k = 0; k < 3; ++k) {
-    const bool number = lo_[k] <= hi_[k];
-    b.min[k] = static_cast<float>(number ? lo_[k] : 0);
-    b.max[k] = static_cast<float>(number ? hi_[k] : 0);
-  }
-  b.radius = arithmetic_ == BoundsArithmetic::kOgreFloat ? std::sqrt(static_cast<float>(radius2_))
-                                                         : static_cast<float>(std::sqrt(radius2_));
-  return b;
-}
-
 PositionBox BoxOf(const Asset& asset, BoundsArithmetic arithmetic, BoundsPoints points) {
   PositionBox box(arithmetic);
   auto add = [&](const VertexData& vd, const VertexElement& pos, std::uint32_t v) {

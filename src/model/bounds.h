@@ -30,13 +30,23 @@ enum class BoundsPoints : std::uint8_t {
 };
 
 // A box and the largest squared distance from the origin, grown one point at a time.
-// Coordinates that are NaN are passed over (a comparison with NaN is false).
+// Coordinates that are NaN are passed over (a comparison with NaN is false). (Inline, so that
+// a caller's loop keeps the box in registers: out of line it cost the optimizer 1%.)
 class PositionBox {
  public:
   explicit PositionBox(BoundsArithmetic arithmetic) : arithmetic_(arithmetic) {}
   void Add(double x, double y, double z) {
     ++count_;
-    if (arithmetic_ == BoundsArithmetic::kOgreFloat) return AddFloat(x, y, z);
+    if (arithmetic_ == BoundsArithmetic::kOgreFloat) {
+      // (Floats held in doubles compare as they do as floats; the sum is a float's.)
+      const float f[3] = {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)};
+      for (int k = 0; k < 3; ++k) {
+        lo_[k] = std::min(lo_[k], static_cast<double>(f[k]));
+        hi_[k] = std::max(hi_[k], static_cast<double>(f[k]));
+      }
+      radius2_ = std::max(radius2_, static_cast<double>(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]));
+      return;
+    }
     const double p[3] = {x, y, z};
     for (int k = 0; k < 3; ++k) {
       lo_[k] = std::min(lo_[k], p[k]);
@@ -51,11 +61,20 @@ class PositionBox {
   double radius2() const { return radius2_; }
   // As stored in a mesh: min, max and the radius sqrt(radius2) in float; an axis without a
   // number (no point, or NaN at every point) is 0.
-  Bounds ToBounds() const;
+  Bounds ToBounds() const {
+    Bounds b;
+    for (int k = 0; k < 3; ++k) {
+      const bool number = lo_[k] <= hi_[k];
+      b.min[k] = static_cast<float>(number ? lo_[k] : 0);
+      b.max[k] = static_cast<float>(number ? hi_[k] : 0);
+    }
+    b.radius = arithmetic_ == BoundsArithmetic::kOgreFloat
+                   ? std::sqrt(static_cast<float>(radius2_))
+                   : static_cast<float>(std::sqrt(radius2_));
+    return b;
+  }
 
  private:
-  void AddFloat(double x, double y, double z);
-
   BoundsArithmetic arithmetic_;
   std::array<double, 3> lo_{INFINITY, INFINITY, INFINITY}, hi_{-INFINITY, -INFINITY, -INFINITY};
   double radius2_ = 0;

@@ -11,26 +11,20 @@ namespace {
 
 constexpr std::uint32_t kRemoved = 0xFFFFFFFFu;
 
-// Moves the kept vertices of every buffer down to their new numbers (remap[v] <= v).
-void CompactBuffers(VertexData& vd, const std::vector<std::uint32_t>& remap, std::uint32_t kept) {
+// Moves the runs of kept vertices between the removed ones (ascending) down over them, in
+// every buffer; the bytes after the last vertex follow the last run.
+void CompactBuffers(VertexData& vd, const std::vector<std::uint32_t>& removed) {
   for (VertexBuffer& b : vd.buffers) {
     std::uint8_t* data = b.data.data();
     const std::size_t size = b.vertex_size;
-    // Runs of kept vertices move together.
-    for (std::uint32_t v = 0; v < vd.vertex_count;) {
-      if (remap[v] == kRemoved || remap[v] == v) {
-        ++v;
-        continue;
-      }
-      std::uint32_t end = v + 1;
-      while (end < vd.vertex_count && remap[end] == remap[end - 1] + 1) ++end;
-      std::memmove(data + std::size_t{remap[v]} * size, data + std::size_t{v} * size,
-                   std::size_t{end - v} * size);
-      v = end;
+    std::size_t to = removed[0] * size;
+    for (std::size_t i = 0; i < removed.size(); ++i) {
+      const std::size_t from = (std::size_t{removed[i]} + 1) * size;
+      const std::size_t end = i + 1 < removed.size() ? removed[i + 1] * size : b.data.size();
+      if (end > from) std::memmove(data + to, data + from, end - from);
+      to += end - from;
     }
-    const std::size_t tail = b.data.size() - std::size_t{vd.vertex_count} * size;
-    std::memmove(data + std::size_t{kept} * size, data + std::size_t{vd.vertex_count} * size, tail);
-    b.data.resize(std::size_t{kept} * size + tail);
+    b.data.resize(to);
   }
 }
 
@@ -54,15 +48,26 @@ RemovedVertices RemoveVertices(Asset& asset, GeometryId geometry,
   RemovedVertices out;
   VertexData& vd = *asset.Geometry(geometry);
   const std::uint32_t old_count = vd.vertex_count;
-  std::vector<std::uint32_t> remap(old_count);
+  // New numbers, eight vertices at a time while all eight stay (most do; one at a time, this
+  // pass made the optimizer of tudorhouse 1.5% slower).
+  constexpr std::uint64_t kEightKept = 0x0101010101010101ull;
+  std::vector<std::uint32_t> remap(old_count), removed;
   std::uint32_t kept = 0;
-  for (std::uint32_t v = 0; v < old_count; ++v) {  // (without a branch: keep is irregular)
-    remap[v] = keep[v] ? kept : kRemoved;
-    kept += keep[v] != 0;
+  for (std::uint32_t v = 0; v < old_count;) {
+    std::uint64_t eight = 0;
+    if (old_count - v >= 8) std::memcpy(&eight, keep.data() + v, 8);
+    if (eight == kEightKept) {
+      for (int k = 0; k < 8; ++k) remap[v++] = kept++;
+    } else if (keep[v]) {
+      remap[v++] = kept++;
+    } else {
+      remap[v] = kRemoved;
+      removed.push_back(v++);
+    }
   }
-  if (kept == old_count) return out;
-  out.removed = old_count - kept;
-  CompactBuffers(vd, remap, kept);
+  if (removed.empty()) return out;
+  out.removed = static_cast<std::uint32_t>(removed.size());
+  CompactBuffers(vd, removed);
   vd.vertex_count = kept;
   auto map = [&](std::uint32_t v) { return v < old_count ? remap[v] : v; };
   auto addresses = [&](std::size_t s) {
