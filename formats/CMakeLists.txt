@@ -20,9 +20,9 @@ meshpress_layer(formats FOLDERS formats DEPENDS model base
     gltf/glb.cc
     gltf/glb_check.cc
     publish.cc)
-# TEMPORARY, the one upward link: publish.{h,cc} run the optimizer and the diff, and
-# draco/draco_mesh.cc calls records::SubmeshTriangles. Both go away in issue #16 (publish
-# moves to tools/pipeline, SubmeshTriangles becomes the model's Faces); then delete this.
+# TEMPORARY, the one upward link: publish.{h,cc} run the optimizer and the diff. When publish
+# moves to tools/pipeline (issue #16), delete this line and the two KNOWN entries of
+# tools/check_includes.py.
 target_link_libraries(meshpress_formats PUBLIC meshpress::optimize meshpress::diff)
 
 # Ogre XML: tinyxml2 and fast_float. Web (.drc, .glb): Debian's shared libdraco, whose glTF
