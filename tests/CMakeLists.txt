@@ -72,7 +72,7 @@ target_link_libraries(web_tests PRIVATE meshpress_samples meshpress::pipeline dr
 add_dependencies(web_tests meshpress)
 
 # The pipeline layer; publish's reported error is also compared with tools/bench/glb_error's
-# measurement when that benchmark tool is built.
+# measurement when that benchmark tool is built (MESHPRESS_BENCH; not in the sanitizer build).
 meshpress_test(pipeline_tests COST 20 pipeline_test.cc)
 target_link_libraries(pipeline_tests PRIVATE meshpress::pipeline nlohmann_json::nlohmann_json)
 if(TARGET glb_error)

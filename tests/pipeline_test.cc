@@ -390,7 +390,8 @@ TEST(WebError, PublishReportsWhatTheBenchmarkMeasures) {
 TEST(WebError, GlbErrorMeasuresWhatPublishReports) {
   const std::string glb_error = MESHPRESS_GLB_ERROR;
   if (glb_error.empty())
-    GTEST_SKIP() << "tools/bench/glb_error is not built (it needs tools/install-deps.sh --bench)";
+    GTEST_SKIP()
+        << "tools/bench/glb_error is not built in this configuration (MESHPRESS_BENCH off)";
   const std::vector<fs::path> files = PublishableCorpus();
   ASSERT_FALSE(files.empty()) << "no corpus under " << testing::SharedDir();
   testing::TempDir dir;

@@ -11,6 +11,9 @@ packages=(
   # libraries
   libcli11-dev libtinyxml2-dev libfast-float-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # tools/bench/glb_error (meshopt-compressed .glb), whose measurement a test compares with
+  # publish's report
+  libmeshoptimizer-dev
   # the optimizer: constrained Delaunay triangulation with exact predicates
   libcgal-dev libgmp-dev libmpfr-dev
   # web delivery: Draco (its glTF headers need Eigen and tinygltf)
@@ -23,7 +26,7 @@ packages=(
   chromium nodejs
 )
 if [[ "${1:-}" == "--bench" ]]; then
-  packages+=(hyperfine time libmeshoptimizer-dev blender gltfpack jq)
+  packages+=(hyperfine time blender gltfpack jq)
 fi
 
 export DEBIAN_FRONTEND=noninteractive
