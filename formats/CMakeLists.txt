@@ -11,6 +11,10 @@ meshpress_layer(formats FOLDERS formats DEPENDS model base
     ogre_xml/reader.cc
     ogre_xml/text.cc
     ogre_xml/writer.cc
+    ogre_xml/skeleton_reader.cc
+    ogre_xml/skeleton_writer.cc
+    ogre_skeleton/reader.cc
+    ogre_skeleton/writer.cc
     max3ds/chunk_ids.cc
     max3ds/reader.cc
     max3ds/smoothing.cc

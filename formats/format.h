@@ -13,6 +13,7 @@
 #include "src/base/diagnostics.h"
 #include "src/base/status.h"
 #include "src/model/asset.h"
+#include "src/model/skeleton.h"
 
 namespace meshpress::formats {
 
@@ -35,8 +36,10 @@ struct WriteOptions {
   double max_error = 0;
 };
 
+// A plug-in reads and writes meshes (model::Asset) or skeletons (model::Skeleton): the
+// pointers of the other kind are nullptr.
 struct Format {
-  std::string_view id;                       // "ogre-mesh", "ogre-xml", ...
+  std::string_view id;                       // "ogre-mesh", "ogre-xml", "ogre-skeleton", ...
   std::vector<std::string_view> extensions;  // lower case, with the dot: ".mesh"
   // 0 = not this format, 100 = certainly this format.
   int (*probe)(std::span<const std::uint8_t> head);
@@ -48,6 +51,13 @@ struct Format {
   // The options `write` refuses (kUnsupported), without an asset: a caller can reject them
   // before any work (`write` checks them too). nullptr when the format cannot be written.
   Status (*check_write)(const WriteOptions& options);
+  // Skeleton formats (.skeleton, .skeleton.xml); `read` and `write` are then nullptr.
+  Result<model::Skeleton> (*read_skeleton)(std::span<const std::uint8_t> bytes, Diagnostics& diag,
+                                           const ReadOptions& options) = nullptr;
+  Result<std::vector<std::uint8_t>> (*write_skeleton)(const model::Skeleton& skeleton,
+                                                      const WriteOptions& options,
+                                                      Diagnostics& diag) = nullptr;
+  bool is_skeleton() const { return read_skeleton != nullptr; }
 };
 
 }  // namespace meshpress::formats

@@ -10,6 +10,7 @@
 #include "formats/max3ds/max3ds.h"
 #include "formats/ogre_binary/ogre_binary.h"
 #include "formats/ogre_binary/versions.h"
+#include "formats/ogre_skeleton/ogre_skeleton.h"
 #include "formats/ogre_xml/ogre_xml.h"
 
 namespace meshpress::formats {
@@ -58,6 +59,51 @@ Result<std::vector<std::uint8_t>> WriteOgreXml(const model::Asset& asset,
                                                const WriteOptions& options, Diagnostics& diag) {
   RETURN_IF_ERROR(CheckOgreXml(options));
   return ogre_xml::Write(asset, diag);
+}
+
+Result<model::Skeleton> ReadOgreSkeleton(std::span<const std::uint8_t> bytes, Diagnostics& diag,
+                                         const ReadOptions& options) {
+  ogre_skeleton::ReadOptions o;
+  o.ignore_lengths = options.ignore_lengths;
+  return ogre_skeleton::Read(bytes, diag, o);
+}
+
+Status CheckOgreSkeleton(const WriteOptions& options) {
+  if (!options.version.empty() && ogre_skeleton::FindVersionByName(options.version) == nullptr)
+    return Status(ErrorCode::kUnsupported,
+                  "unknown Ogre skeleton version '" + options.version + "' (use 1.8 or 1.10)")
+        .About(Setting::kVersionOrByteOrder);
+  return Status();
+}
+
+Result<std::vector<std::uint8_t>> WriteOgreSkeleton(const model::Skeleton& skeleton,
+                                                    const WriteOptions& options,
+                                                    Diagnostics& diag) {
+  RETURN_IF_ERROR(CheckOgreSkeleton(options));
+  ogre_skeleton::WriteOptions o;
+  if (!options.version.empty()) o.version = ogre_skeleton::FindVersionByName(options.version);
+  o.byte_order = options.byte_order;
+  return ogre_skeleton::Write(skeleton, o, diag);
+}
+
+Result<model::Skeleton> ReadOgreSkeletonXml(std::span<const std::uint8_t> bytes, Diagnostics& diag,
+                                            const ReadOptions&) {
+  return ogre_xml::ReadSkeleton(bytes, diag);
+}
+
+Status CheckOgreSkeletonXml(const WriteOptions& options) {
+  if (!options.version.empty() || options.byte_order)
+    return Status(ErrorCode::kUnsupported,
+                  "a format version and byte order apply to binary .skeleton output, not XML")
+        .About(Setting::kVersionOrByteOrder);
+  return Status();
+}
+
+Result<std::vector<std::uint8_t>> WriteOgreSkeletonXml(const model::Skeleton& skeleton,
+                                                       const WriteOptions& options,
+                                                       Diagnostics& diag) {
+  RETURN_IF_ERROR(CheckOgreSkeletonXml(options));
+  return ogre_xml::WriteSkeleton(skeleton, diag);
 }
 
 Result<model::Asset> ReadMax3ds(std::span<const std::uint8_t> bytes, Diagnostics& diag,
@@ -146,6 +192,22 @@ const std::vector<Format>& Registry() {
       {"3ds", {".3ds"}, &max3ds::Probe, &ReadMax3ds, &WriteMax3ds, &CheckMax3ds},
       {"drc", {".drc"}, &drc::Probe, &ReadDrc, &WriteDrc, &CheckDrc},
       {"glb", {".glb"}, &gltf::Probe, &ReadGlb, &WriteGlb, &CheckGlb},
+      {"ogre-skeleton",
+       {".skeleton"},
+       &ogre_skeleton::Probe,
+       nullptr,
+       nullptr,
+       &CheckOgreSkeleton,
+       &ReadOgreSkeleton,
+       &WriteOgreSkeleton},
+      {"ogre-skeleton-xml",
+       {".skeleton.xml"},
+       &ogre_xml::ProbeSkeleton,
+       nullptr,
+       nullptr,
+       &CheckOgreSkeletonXml,
+       &ReadOgreSkeletonXml,
+       &WriteOgreSkeletonXml},
   };
   return kFormats;
 }
@@ -192,7 +254,23 @@ Result<model::Asset> ReadAsset(const std::string& path, std::span<const std::uin
                             " but its content is not" + also,
                         "offset 0x0");
   }
+  if (format->read == nullptr)
+    return InvalidInput("'" + path + "' is a " + std::string(format->id) + " file, not a mesh");
   return format->read(bytes, diag, options);
+}
+
+Result<model::Skeleton> ReadSkeleton(const std::string& path, std::span<const std::uint8_t> bytes,
+                                     Diagnostics& diag, const ReadOptions& options) {
+  const Format* format = FindFormatByPath(path);
+  if (format == nullptr) return InvalidInput("unknown file type (extension) of '" + path + "'");
+  if (!format->is_skeleton())
+    return InvalidInput("'" + path + "' is a " + std::string(format->id) +
+                        " file, not a skeleton (.skeleton or .skeleton.xml)");
+  if (!bytes.empty() && format->probe(bytes) == 0)
+    return InvalidInput("'" + path + "' has the extension of " + std::string(format->id) +
+                            " but its content is not",
+                        "offset 0x0");
+  return format->read_skeleton(bytes, diag, options);
 }
 
 }  // namespace meshpress::formats

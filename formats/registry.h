@@ -19,4 +19,8 @@ const Format* FindFormatByPath(const std::string& path);
 Result<model::Asset> ReadAsset(const std::string& path, std::span<const std::uint8_t> bytes,
                                Diagnostics& diag, const ReadOptions& options = {});
 
+// The same for a skeleton file (.skeleton, .skeleton.xml).
+Result<model::Skeleton> ReadSkeleton(const std::string& path, std::span<const std::uint8_t> bytes,
+                                     Diagnostics& diag, const ReadOptions& options = {});
+
 }  // namespace meshpress::formats

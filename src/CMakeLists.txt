@@ -14,7 +14,8 @@ meshpress_layer(model FOLDERS src/model DEPENDS base
     model/bounds.cc
     model/compact.cc
     model/faces.cc
-    model/vertex_format.cc)
+    model/vertex_format.cc
+    model/skeleton.cc)
 
 meshpress_layer(geometry FOLDERS src/geometry DEPENDS base
   SOURCES

@@ -13,6 +13,7 @@
 #include "src/base/diagnostics.h"
 #include "src/base/status.h"
 #include "src/model/asset.h"
+#include "src/model/skeleton.h"
 
 namespace meshpress::formats::ogre_xml {
 
@@ -40,5 +41,22 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset, Diagnostics& 
 
 // 100 for an XML document whose root element is <mesh>, 0 otherwise.
 int Probe(std::span<const std::uint8_t> head);
+
+// --- .skeleton.xml (ogre-skeleton-format.md section 4) ---------------------------------------
+
+// Parses a .skeleton.xml document. Errors (kInvalidInput) carry "line N". Ogre's and
+// exporters' documents become the Skeleton OgreXMLConverter would build from them (by its
+// rules of 4.3, clear errors where it would guess); documents we wrote (with the extension
+// attributes of 4.7) become exactly the Skeleton they were written from. model::CheckSkeleton
+// applies as for the binary reader.
+Result<model::Skeleton> ReadSkeleton(std::span<const std::uint8_t> bytes, Diagnostics& diag);
+
+// Writes `skeleton` in Ogre's dialect, which OgreXMLConverter reads, with the exact values in
+// namespaced extension attributes (never extension elements inside <bones> or
+// <bonehierarchy>), so that .skeleton -> .skeleton.xml -> .skeleton is byte-identical.
+Result<std::vector<std::uint8_t>> WriteSkeleton(const model::Skeleton& skeleton, Diagnostics& diag);
+
+// 100 for an XML document whose root element is <skeleton>, 0 otherwise.
+int ProbeSkeleton(std::span<const std::uint8_t> head);
 
 }  // namespace meshpress::formats::ogre_xml
