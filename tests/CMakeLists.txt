@@ -1,8 +1,18 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 include(GoogleTest)
 
-# Root of ../shared, for the corpus tests.
+# Root of ../shared, for the corpus tests. The test programs read $MESHPRESS_CORPUS when it is
+# set at run time (tests/test_util.h); the script tests take it from the configure-time
+# environment.
 get_filename_component(MESHPRESS_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+if(DEFINED ENV{MESHPRESS_CORPUS} AND NOT "$ENV{MESHPRESS_CORPUS}" STREQUAL "")
+  set(MESHPRESS_CORPUS_DIR "$ENV{MESHPRESS_CORPUS}")
+else()
+  set(MESHPRESS_CORPUS_DIR "${MESHPRESS_SHARED_DIR}/corpus")
+endif()
+# Without the corpus every test that needs it is skipped; this one test says why, once.
+add_test(NAME corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/if_corpus.sh ${MESHPRESS_CORPUS_DIR} true)
+set_tests_properties(corpus PROPERTIES SKIP_RETURN_CODE 77)
 
 add_library(meshpress_test_util STATIC test_util.cc asset_testing.cc surface_checker.cc)
 target_include_directories(meshpress_test_util PUBLIC ${PROJECT_SOURCE_DIR})
@@ -12,22 +22,28 @@ target_compile_definitions(meshpress_test_util PRIVATE
 target_link_libraries(meshpress_test_util PUBLIC meshpress::meshpress GTest::gtest
   PRIVATE meshpress::warnings meshpress::sanitize)
 
-# meshpress_test(name [COST n] sources...): COST orders a clean tree's first `ctest -j` run
-# (higher first; later runs use the measured times), so that the long tests of the slow
-# binaries do not start last and leave a core idle at the end.
+# meshpress_test(name [NO_CORPUS] [COST n] sources...): COST orders a clean tree's first
+# `ctest -j` run (higher first; later runs use the measured times), so that the long tests of
+# the slow binaries do not start last and leave a core idle at the end. Without NO_CORPUS the
+# program skips all its tests when the corpus is missing (its main() is corpus_main.cc).
 function(meshpress_test name)
-  cmake_parse_arguments(ARG "" "COST" "" ${ARGN})
+  cmake_parse_arguments(ARG "NO_CORPUS" "COST" "" ${ARGN})
   if(NOT ARG_COST)
     set(ARG_COST 0)
   endif()
-  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  if(ARG_NO_CORPUS)
+    add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+    target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  else()
+    add_executable(${name} ${ARG_UNPARSED_ARGUMENTS} corpus_main.cc)
+  endif()
   target_link_libraries(${name} PRIVATE meshpress_test_util meshpress::warnings
-    meshpress::sanitize GTest::gtest_main)
+    meshpress::sanitize GTest::gtest)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900 COST ${ARG_COST})
 endfunction()
 
-meshpress_test(unit_tests vertex_format_test.cc scratch_test.cc)
-meshpress_test(model_tests model_test.cc)
+meshpress_test(unit_tests NO_CORPUS vertex_format_test.cc scratch_test.cc)
+meshpress_test(model_tests NO_CORPUS model_test.cc)
 meshpress_test(ogre_binary_tests ogre_binary_corpus_test.cc ogre_binary_robustness_test.cc
   ogre_binary_legacy_test.cc)
 add_dependencies(ogre_binary_tests meshpress)
@@ -96,9 +112,11 @@ set_tests_properties(include_check_catches PROPERTIES ENVIRONMENT "PYTHON=${Pyth
 # Not in the sanitizer and fuzzer builds, whose libraries need the instrumentation's runtime.
 if(MESHPRESS_INSTALL AND NOT MESHPRESS_SANITIZE AND NOT MESHPRESS_FUZZ)
   add_test(NAME package
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh ${PROJECT_BINARY_DIR}
-      ${MESHPRESS_SHARED_DIR}/corpus/ogre/models_column.mesh)
-  set_tests_properties(package PROPERTIES ENVIRONMENT "CXX=${CMAKE_CXX_COMPILER}" TIMEOUT 300)
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/if_corpus.sh ${MESHPRESS_CORPUS_DIR}
+      ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh ${PROJECT_BINARY_DIR}
+      ${MESHPRESS_CORPUS_DIR}/ogre/models_column.mesh)
+  set_tests_properties(package PROPERTIES ENVIRONMENT "CXX=${CMAKE_CXX_COMPILER}" TIMEOUT 300
+    SKIP_RETURN_CODE 77)
 endif()
 
 add_subdirectory(browser)

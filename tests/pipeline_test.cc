@@ -360,7 +360,7 @@ diff::Corners CornersOf(const model::Asset& a) { return diff::CornersOf(diff::Bu
 // whose vertices are some of the input's) is at least the benchmark's one-way figure.
 TEST(WebError, PublishReportsWhatTheBenchmarkMeasures) {
   const std::vector<fs::path> files = PublishableCorpus();
-  ASSERT_FALSE(files.empty()) << "no corpus under " << testing::SharedDir();
+  ASSERT_FALSE(files.empty()) << "no corpus under " << testing::CorpusDir();
   testing::TempDir dir;
   diff::DiffOptions options;
   options.samples = 0;  // publish's sampling: one area-weighted sample per triangle on average
@@ -393,7 +393,7 @@ TEST(WebError, GlbErrorMeasuresWhatPublishReports) {
     GTEST_SKIP()
         << "tools/bench/glb_error is not built in this configuration (MESHPRESS_BENCH off)";
   const std::vector<fs::path> files = PublishableCorpus();
-  ASSERT_FALSE(files.empty()) << "no corpus under " << testing::SharedDir();
+  ASSERT_FALSE(files.empty()) << "no corpus under " << testing::CorpusDir();
   testing::TempDir dir;
   std::size_t compared = 0;
   for (const fs::path& in : files) {

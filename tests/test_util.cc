@@ -21,7 +21,16 @@ namespace meshpress::testing {
 
 namespace fs = std::filesystem;
 
-fs::path SharedDir() { return fs::path(MESHPRESS_SHARED_DIR); }
+fs::path CorpusDir() {
+  const char* env = std::getenv("MESHPRESS_CORPUS");
+  if (env != nullptr && *env != '\0') return fs::path(env);
+  return fs::path(MESHPRESS_SHARED_DIR) / "corpus";
+}
+
+bool HaveCorpus() {
+  std::error_code ec;
+  return fs::is_directory(CorpusDir(), ec);
+}
 
 std::vector<fs::path> CorpusFiles(const std::string& sub) {
   std::vector<fs::path> files;
@@ -29,15 +38,14 @@ std::vector<fs::path> CorpusFiles(const std::string& sub) {
   // corpus gives no files, which the corpus count tests and gtest's check for suites without
   // parameters report as failures, instead of aborting the build.
   std::error_code ec;
-  for (fs::directory_iterator it(SharedDir() / "corpus" / sub, ec), end; !ec && it != end;
-       it.increment(ec))
+  for (fs::directory_iterator it(CorpusDir() / sub, ec), end; !ec && it != end; it.increment(ec))
     if (it->is_regular_file()) files.push_back(it->path());
   std::sort(files.begin(), files.end());
   return files;
 }
 
 fs::path CorpusFile(const std::string& sub, const std::string& name) {
-  return SharedDir() / "corpus" / sub / name;
+  return CorpusDir() / sub / name;
 }
 
 std::vector<std::uint8_t> ReadBytes(const fs::path& path) {

@@ -9,9 +9,13 @@
 
 namespace meshpress::testing {
 
-// ../shared beside the project (set by CMake).
-std::filesystem::path SharedDir();
-// Sorted paths of the regular files in ../shared/corpus/<sub> (none when it is missing).
+// The corpus of real files: $MESHPRESS_CORPUS when set, else ../shared/corpus beside the
+// project (set by CMake).
+std::filesystem::path CorpusDir();
+// Whether CorpusDir() exists. The test programs that need it skip every test, with one
+// message, when it does not (tests/corpus_main.cc); ctest's `corpus` test says so once.
+bool HaveCorpus();
+// Sorted paths of the regular files in CorpusDir()/<sub> (none when it is missing).
 std::vector<std::filesystem::path> CorpusFiles(const std::string& sub);
 std::filesystem::path CorpusFile(const std::string& sub, const std::string& name);
 

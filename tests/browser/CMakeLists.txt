@@ -35,14 +35,15 @@ if(EXISTS "${viewer_modules}/.package-lock.json")
     "${viewer_modules}/.package-lock.json")
 endif()
 
-set(corpus "${MESHPRESS_SHARED_DIR}/corpus/ogre")
+set(corpus "${MESHPRESS_CORPUS_DIR}/ogre")
+set(if_corpus ${CMAKE_CURRENT_SOURCE_DIR}/../if_corpus.sh ${MESHPRESS_CORPUS_DIR})
 add_test(NAME browser_viewer
-  COMMAND ${MESHPRESS_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.mjs
+  COMMAND ${if_corpus} ${MESHPRESS_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.mjs
     --meshpress $<TARGET_FILE:meshpress> --corpus ${corpus}
     --out ${CMAKE_CURRENT_BINARY_DIR}/viewer)
 add_test(NAME browser_gltf_validator
-  COMMAND ${MESHPRESS_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/validate.mjs
+  COMMAND ${if_corpus} ${MESHPRESS_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/validate.mjs
     --meshpress $<TARGET_FILE:meshpress> --corpus ${corpus}
     --out ${CMAKE_CURRENT_BINARY_DIR}/validator)
 set_tests_properties(browser_viewer browser_gltf_validator PROPERTIES
-  LABELS browser TIMEOUT 1800 COST 100)
+  LABELS browser TIMEOUT 1800 COST 100 SKIP_RETURN_CODE 77)
