@@ -59,6 +59,7 @@ class Checker {
     std::unordered_set<std::string> names;
     bool in_order = true;
     std::uint32_t largest = 0;
+    std::size_t largest_at = 0;
     for (std::size_t i = 0; i < s_.bones.size(); ++i) {
       const Bone& b = s_.bones[i];
       const SkeletonPlace at{Kind::kBone, i};
@@ -68,7 +69,10 @@ class Checker {
       if (!names.insert(OgreName(b.name)).second)
         Add(Severity::kError, at, "bones", "two bones are named " + Quoted(b.name));
       if (b.handle != i) in_order = false;
-      largest = std::max<std::uint32_t>(largest, b.handle);
+      if (b.handle > largest || i == 0) {
+        largest = b.handle;
+        largest_at = i;
+      }
       if (!Finite(b.position) || !Finite(b.orientation) || (b.scale && !Finite(*b.scale)))
         Add(Severity::kError, at, "bones", "bone " + Quoted(b.name) + " has a non-finite value");
       else if (LengthSquared(b.orientation) == 0)
@@ -82,7 +86,7 @@ class Checker {
                 "transform is singular)");
     }
     if (!s_.bones.empty() && largest + 1 != s_.bones.size() && handles.size() == s_.bones.size())
-      Add(Severity::kError, {Kind::kSkeleton}, "bones",
+      Add(Severity::kError, {Kind::kBone, largest_at}, "bones",
           "bone handles are not 0.." + std::to_string(s_.bones.size() - 1) + " (largest " +
               std::to_string(largest) + "): Ogre crashes on a gap");
     else if (!in_order)
@@ -95,6 +99,7 @@ class Checker {
 
   void Parents() {
     parent_.clear();
+    std::unordered_map<std::uint16_t, std::size_t> record;  // child -> its (first valid) record
     for (std::size_t i = 0; i < s_.parents.size(); ++i) {
       const BoneParent& p = s_.parents[i];
       const SkeletonPlace at{Kind::kParent, i};
@@ -113,6 +118,7 @@ class Checker {
             "bone " + BoneName(p.child) + " gets a second parent " + BoneName(p.parent));
         continue;
       }
+      record.emplace(p.child, i);
     }
     // A cycle: walking up from a bone comes back to a bone of the same walk.
     std::unordered_map<std::uint16_t, int> state;  // 1 on the current walk, 2 done
@@ -135,7 +141,7 @@ class Checker {
       }
       for (std::uint16_t w : walk) state[w] = 2;
       if (cycle) {
-        Add(Severity::kError, {Kind::kSkeleton}, "hierarchy",
+        Add(Severity::kError, {Kind::kParent, record.at(h)}, "hierarchy",
             "the parent records make a cycle through bone " + BoneName(h));
         return;
       }
