@@ -31,7 +31,7 @@ meshpress_test(model_tests model_test.cc)
 meshpress_test(ogre_binary_tests ogre_binary_corpus_test.cc ogre_binary_robustness_test.cc
   ogre_binary_legacy_test.cc)
 add_dependencies(ogre_binary_tests meshpress)
-meshpress_test(skeleton_tests COST 20 ogre_skeleton_test.cc)
+meshpress_test(skeleton_tests COST 20 ogre_skeleton_test.cc ogre_skeleton_robustness_test.cc)
 meshpress_test(cli_tests cli_test.cc)
 add_dependencies(cli_tests meshpress)
 meshpress_test(ogre_tools_tests ogre_tools_test.cc)

@@ -334,6 +334,50 @@ TEST_P(SkeletonCorpus, OgreXmlConverterReadsEveryVersionAndByteOrderWeWrite) {
   EXPECT_FALSE(diag.HasLoss());
 }
 
+// Files Ogre itself writes ([Serializer_v1.80], blend mode first, its own order and lengths;
+// OgreXMLConverter XML -> binary with -o, in both byte orders) read and rewrite identically,
+// with the bones, animations, tracks and keyframe counts of the original (8.2).
+TEST_P(SkeletonCorpus, FilesOgreWritesRewriteByteIdentically) {
+  ASSERT_TRUE(testing::HaveProgram("OgreXMLConverter"))
+      << "OgreXMLConverter missing: run tools/install-deps.sh";
+  std::vector<std::uint8_t> bytes = LoadCorpusSkeleton(GetParam().path);
+  ASSERT_FALSE(bytes.empty());
+  testing::TempDir dir;
+  testing::WriteBytes(dir / "original.skeleton", bytes);
+  const fs::path log = dir / "converter.log";
+  testing::CommandResult x = testing::Run({"OgreXMLConverter", "-q", "-log", log.string(),
+                                           "original.skeleton", "original.skeleton.xml"},
+                                          dir.path());
+  ASSERT_EQ(x.exit_code, 0) << x.err;
+  Diagnostics diag;
+  const Skeleton original = ReadOrDie(bytes, diag);
+  for (const char* endian : {"little", "big"}) {
+    SCOPED_TRACE(endian);
+    const fs::path out = dir / (std::string(endian) + ".skeleton");
+    testing::CommandResult r = testing::Run({"OgreXMLConverter", "-q", "-log", log.string(), "-E",
+                                             endian, "-o", "original.skeleton.xml", out.string()},
+                                            dir.path());
+    ASSERT_EQ(r.exit_code, 0) << testing::ReadText(log);
+    std::vector<std::uint8_t> ogre = testing::ReadBytes(out);
+    Diagnostics odiag;
+    Skeleton s = ReadOrDie(ogre, odiag);
+    EXPECT_TRUE(odiag.empty()) << odiag.warnings()[0].message;
+    EXPECT_EQ(s.source.version, model::kSkeletonVersion180);
+    EXPECT_EQ(s.source.byte_order,
+              std::string(endian) == "big" ? ByteOrder::kBig : ByteOrder::kLittle);
+    EXPECT_EQ(s.blend_mode, std::optional<std::uint16_t>(0));
+    EXPECT_TRUE(s.chunk_order.empty());
+    EXPECT_EQ(testing::FirstDifference(WriteOrDie(s, odiag), ogre), "");
+    const model::SkeletonStats a = model::ComputeStats(original), b = model::ComputeStats(s);
+    EXPECT_EQ(b.bones, a.bones);
+    EXPECT_EQ(b.animations, a.animations);
+    EXPECT_EQ(b.tracks, a.tracks);
+    EXPECT_EQ(b.keyframes, a.keyframes);
+    for (std::size_t i = 0; i < s.bones.size() && i < original.bones.size(); ++i)
+      EXPECT_EQ(s.bones[i].name, original.bones[i].name);
+  }
+}
+
 std::string Name(const ::testing::TestParamInfo<CorpusSkeleton>& p) {
   std::string n = fs::path(p.param.path).filename().string();
   return n.substr(0, n.find('.'));
@@ -553,6 +597,31 @@ TEST(SkeletonSynthetic, EverythingTheFormatHoldsRoundTrips) {
   EXPECT_EQ(b.source.byte_order, ByteOrder::kBig);
   b.source.byte_order = ByteOrder::kLittle;
   EXPECT_EQ(b, s);
+}
+
+// Found by the header sweep: Ogre's readers take a blend mode and base infos in a v1.10 file
+// too (one parser for both versions), and the same version keeps them; v1.80 adds nothing to
+// such a file.
+TEST(SkeletonSynthetic, Version110WithBlendModeAndBaseInfoRoundTrips) {
+  FileBuilder f = TwoBones(model::kSkeletonVersion110);
+  f.Animation("Walk").BaseInfo("Idle", 0.25f).Track(1).Key(0).Close().Close().BlendMode(1);
+  std::vector<std::uint8_t> bytes = f.bytes();
+  Diagnostics diag;
+  Skeleton s = ExpectRoundTrip(bytes, diag);
+  EXPECT_EQ(s.blend_mode, std::optional<std::uint16_t>(1));
+  EXPECT_TRUE(s.animations[0].base_info);
+  std::vector<std::uint8_t> v180 = WriteOrDie(s, diag, model::kSkeletonVersion180);
+  EXPECT_EQ(v180.size(), bytes.size());
+  EXPECT_TRUE(diag.empty());
+  Skeleton t = ReadOrDie(v180, diag);
+  EXPECT_EQ(t.blend_mode, s.blend_mode);
+  EXPECT_EQ(t.animations, s.animations);
+  EXPECT_EQ(t.chunk_order, s.chunk_order);
+  // Back to v1.10 from v1.80, they are dropped, with a warning each.
+  WriteOrDie(t, diag, model::kSkeletonVersion110);
+  EXPECT_TRUE(diag.Names("blend_mode"));
+  EXPECT_TRUE(diag.Names("base_info"));
+  EXPECT_TRUE(diag.HasLoss());
 }
 
 TEST(SkeletonSynthetic, HandleGapIsAnError) {

@@ -3,7 +3,8 @@
 # The whole test suite, as CI runs it (.ci/run calls this): installs the dependencies, builds
 # with -Werror, checks the includes against the layer table, runs the tests (with the
 # installed package's), runs them again under ASan+UBSan, runs every libFuzzer target for
-# 60 s (two at a time), and checks the formatting. The builds are CMakePresets.json's.
+# 60 s (two at a time, the fifth alone), and checks the formatting. The builds are
+# CMakePresets.json's.
 #   tools/check.sh            everything
 #   tools/check.sh --quick    dependencies, plain build, includes and tests only
 set -euo pipefail
@@ -92,6 +93,22 @@ run_fuzzer fuzz_web "$web_seeds" -fork=1 -ignore_timeouts=1 -ignore_ooms=1 & sec
 wait "$first" || failed=1
 wait "$second" || failed=1
 rm -rf "$web_seeds"
+# fuzz_ogre_skeleton reads binary skeletons and, for inputs starting with '<', .skeleton.xml.
+# Its seeds: the corpus skeletons (v1.10, little-endian), OgreXMLConverter's XML of the small
+# ones and its big-endian v1.80 binaries of that XML.
+skeleton_seeds=$(mktemp -d)
+cp ../shared/corpus/ogre-media/models/*.skeleton "$skeleton_seeds/"
+for s in fish penguin robot spine.mesh; do
+  log=$skeleton_seeds/converter.log xml=$skeleton_seeds/$s.skeleton.xml
+  if ! { OgreXMLConverter -q -log "$log" "../shared/corpus/ogre-media/models/$s.skeleton" "$xml" &&
+         OgreXMLConverter -q -log "$log" -E big -o "$xml" "$skeleton_seeds/$s.v180big.skeleton"
+       } >/dev/null 2>&1; then
+    cat "$log"; echo "making the fuzz_ogre_skeleton seeds of $s failed"; exit 1
+  fi
+done
+rm -f "$skeleton_seeds/converter.log"
+run_fuzzer fuzz_ogre_skeleton "$skeleton_seeds" || failed=1
+rm -rf "$skeleton_seeds"
 ((failed == 0)) || { echo "a fuzzer failed (see above)"; exit 1; }
 
 step "all checks passed"

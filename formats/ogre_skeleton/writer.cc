@@ -210,16 +210,18 @@ Status Writer::WriteAnimation(const model::SkeletonAnimation& a, bool base_info)
 }
 
 Result<std::vector<std::uint8_t>> Writer::Run(const std::string& header, const char* version) {
-  const bool v110 = version == model::kSkeletonVersion110;
-  // Blend mode (2.2): v1.10 has no such chunk; Ogre's v1.80 writer always puts one, so a
-  // v1.10 skeleton written as v1.80 gets the default (0, average) as Ogre would give it. The
-  // same version keeps the chunk's presence as it is.
-  const bool from_v110 = FindVersionByHeader(s_.source.version) == model::kSkeletonVersion110;
-  const bool write_blend = !v110 && (s_.blend_mode || from_v110);
+  // Ogre's v1.10 writer has no blend-mode chunk and no base info, its v1.80 writer always puts
+  // a blend mode (2.2); its readers take both in either version. So the same version keeps
+  // what the skeleton has; v1.10 from another version drops them; v1.80 from v1.10 adds the
+  // default blend mode (0, average), as Ogre would.
+  const char* source = FindVersionByHeader(s_.source.version);
+  const bool drop = version == model::kSkeletonVersion110 && source != version;
+  const bool write_blend = !drop && (s_.blend_mode || (version == model::kSkeletonVersion180 &&
+                                                       source == model::kSkeletonVersion110));
   std::vector<std::uint16_t> order = TopLevelOrder(s_, version, write_blend);
   RETURN_IF_ERROR(Validate(order));
 
-  if (v110 && s_.blend_mode) {
+  if (drop && s_.blend_mode) {
     if (*s_.blend_mode == 0)
       diag_.Note("blend_mode",
                  "[Serializer_v1.10] has no blend-mode chunk: dropped; it held 0 (average), "
@@ -231,7 +233,7 @@ Result<std::vector<std::uint8_t>> Writer::Run(const std::string& header, const c
   }
   std::size_t base_infos = 0;
   for (const model::SkeletonAnimation& a : s_.animations) base_infos += a.base_info.has_value();
-  if (v110 && base_infos > 0)
+  if (drop && base_infos > 0)
     diag_.Warn("base_info",
                std::to_string(base_infos) +
                    " animations lose their base keyframe (SKELETON_ANIMATION_BASEINFO): "
@@ -271,7 +273,7 @@ Result<std::vector<std::uint8_t>> Writer::Run(const std::string& header, const c
         break;
       }
       case model::kSkeletonAnimation:
-        RETURN_IF_ERROR(WriteAnimation(s_.animations[anim++], !v110));
+        RETURN_IF_ERROR(WriteAnimation(s_.animations[anim++], !drop));
         break;
       case model::kSkeletonAnimationLink: {
         const model::AnimationLink& l = s_.links[link++];

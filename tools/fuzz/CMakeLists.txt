@@ -9,5 +9,6 @@ endfunction()
 
 meshpress_fuzzer(fuzz_ogre_binary fuzz_ogre_binary.cc)
 meshpress_fuzzer(fuzz_ogre_xml fuzz_ogre_xml.cc)
+meshpress_fuzzer(fuzz_ogre_skeleton fuzz_ogre_skeleton.cc)
 meshpress_fuzzer(fuzz_max3ds fuzz_max3ds.cc)
 meshpress_fuzzer(fuzz_web fuzz_web.cc)
