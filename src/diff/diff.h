@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "src/diff/structural_change.h"
 #include "src/diff/surface.h"
 #include "src/model/asset.h"
 
@@ -45,11 +46,6 @@ struct SubmeshDiff {
   std::uint64_t triangles_a = 0, triangles_b = 0;
   double hausdorff = 0;                   // symmetric, between the two submeshes' surfaces
   double uv = 0, normal = 0, colour = 0;  // largest attribute deviation at matched points
-};
-
-struct StructuralChange {
-  std::string what;  // "material of submesh 2: 'A' vs 'B'"
-  bool significant;  // changes what the mesh is (counts and versions are not)
 };
 
 struct DiffReport {
