@@ -15,7 +15,8 @@ meshpress_layer(model FOLDERS src/model DEPENDS base
     model/compact.cc
     model/faces.cc
     model/vertex_format.cc
-    model/skeleton.cc)
+    model/skeleton.cc
+    model/skeleton_pose.cc)
 
 meshpress_layer(geometry FOLDERS src/geometry DEPENDS base
   SOURCES
