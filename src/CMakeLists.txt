@@ -38,6 +38,7 @@ meshpress_layer(diff FOLDERS src/diff DEPENDS model base
     diff/bvh.cc
     diff/diff.cc
     diff/render.cc
+    diff/skeleton_diff.cc
     diff/surface.cc
     diff/web_error.cc)
 
