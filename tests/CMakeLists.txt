@@ -62,6 +62,26 @@ target_link_libraries(max3ds_tests PRIVATE meshpress_samples)
 if(TARGET lib3ds_oracle)
   add_dependencies(max3ds_tests lib3ds_oracle)
 endif()
+# Skeleton poses and the skeleton diff. Ogre 1.12 itself (OgreMain from libogre-1.12-dev,
+# no render system) is the oracle of the poses, in its own process.
+set(MESHPRESS_OGRE_SKELETON_ORACLE "")
+pkg_check_modules(OGRE QUIET IMPORTED_TARGET OGRE)
+if(OGRE_FOUND)
+  add_executable(ogre_skeleton_oracle ogre_skeleton_oracle.cc)
+  # An oracle of a foreign library: not instrumented by the sanitizer builds, and Ogre's
+  # headers are not held to our warnings.
+  target_link_libraries(ogre_skeleton_oracle PRIVATE PkgConfig::OGRE)
+  set(MESHPRESS_OGRE_SKELETON_ORACLE "$<TARGET_FILE:ogre_skeleton_oracle>")
+else()
+  message(WARNING "OgreMain not found (tools/install-deps.sh installs libogre-1.12-dev): the "
+                  "Ogre comparisons of skeleton_pose_tests will fail")
+endif()
+meshpress_test(skeleton_pose_tests skeleton_pose_test.cc skeleton_diff_test.cc)
+target_compile_definitions(skeleton_pose_tests PRIVATE
+  MESHPRESS_OGRE_SKELETON_ORACLE="${MESHPRESS_OGRE_SKELETON_ORACLE}")
+if(TARGET ogre_skeleton_oracle)
+  add_dependencies(skeleton_pose_tests ogre_skeleton_oracle)
+endif()
 meshpress_test(optimizer_tests COST 30 optimizer_test.cc optimizer_corpus_test.cc)
 target_link_libraries(optimizer_tests PRIVATE meshpress_samples meshpress::pipeline)
 # Web delivery: .drc/.glb, publish; draco_decoder, assimp and draco_transcoder as clients.

@@ -22,6 +22,8 @@ packages=(
   clang libclang-rt-14-dev
   # real clients the tests check our output against
   ogre-1.12-tools assimp-utils lib3ds-dev draco
+  # OgreMain itself: tests/ogre_skeleton_oracle poses skeletons as Ogre does
+  libogre-1.12-dev
   # the browser test (tools/viewer): Debian's Chromium, driven by playwright-core from npm
   chromium nodejs
 )
