@@ -5,13 +5,20 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <iostream>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "formats/ogre_skeleton/ogre_skeleton.h"
+#include "src/base/diagnostics.h"
+#include "src/base/status.h"
 #include "src/model/skeleton.h"
 #include "src/model/skeleton_pose.h"
+#include "tests/test_util.h"
 
 namespace meshpress::diff {
 namespace {
@@ -249,6 +256,100 @@ TEST(SkeletonDiff, NanOnBothSidesIsNoDeviation) {
   EXPECT_TRUE(std::isinf(r.orientation.value));
   EXPECT_EQ(r.orientation.bone, "other");
   EXPECT_FALSE(r.equivalent);
+}
+
+// --- the corpus ------------------------------------------------------------------------------
+
+const char* const kCorpusSkeletons[] = {"models/fish.skeleton",        "models/jaiqua.skeleton",
+                                        "models/ninja.skeleton",       "models/penguin.skeleton",
+                                        "models/robot.skeleton",       "models/spine.mesh.skeleton",
+                                        "packs/Sinbad/Sinbad.skeleton"};
+
+Skeleton ReadCorpus(const std::string& name) {
+  const auto path = testing::CorpusFile("ogre-media", name);
+  EXPECT_TRUE(std::filesystem::exists(path)) << "corpus file missing: " << path;
+  Diagnostics diag;
+  Result<Skeleton> r = formats::ogre_skeleton::Read(testing::ReadBytes(path), diag);
+  EXPECT_TRUE(r.ok()) << name << ": " << r.status().ToString();
+  return r.ok() ? std::move(r).value() : Skeleton{};
+}
+
+TEST(SkeletonDiffCorpus, EverySkeletonAgainstItselfAndItsOtherVersionAndByteOrder) {
+  for (const char* name : kCorpusSkeletons) {
+    SCOPED_TRACE(name);
+    const Skeleton a = ReadCorpus(name);
+    ASSERT_FALSE(a.bones.empty());
+    SkeletonDiffReport r = DiffSkeletons(a, a, {});
+    EXPECT_TRUE(r.structure.empty()) << Changes(r);
+    EXPECT_TRUE(r.equivalent);
+    EXPECT_EQ(r.position.value, 0);
+    EXPECT_EQ(r.orientation.value, 0);
+    EXPECT_EQ(r.scale.value, 0);
+    std::size_t samples = 1;
+    for (const model::SkeletonAnimation& anim : a.animations)
+      samples += model::SampleTimes(anim).size();
+    EXPECT_EQ(r.samples, samples);
+
+    // Written as [Serializer_v1.80], big-endian, and read back: the same skeleton to Ogre.
+    Diagnostics diag;
+    formats::ogre_skeleton::WriteOptions options;
+    options.version = model::kSkeletonVersion180;
+    options.byte_order = ByteOrder::kBig;
+    Result<std::vector<std::uint8_t>> bytes = formats::ogre_skeleton::Write(a, options, diag);
+    ASSERT_TRUE(bytes.ok()) << bytes.status().ToString();
+    Result<Skeleton> b = formats::ogre_skeleton::Read(*bytes, diag);
+    ASSERT_TRUE(b.ok()) << b.status().ToString();
+    r = DiffSkeletons(a, *b, {});
+    EXPECT_TRUE(r.equivalent) << Changes(r);
+    EXPECT_TRUE(Has(r, "version: '[Serializer_v1.10]' vs '[Serializer_v1.80]'", false))
+        << Changes(r);
+    EXPECT_TRUE(Has(r, "byte order: little vs big", false)) << Changes(r);
+    EXPECT_TRUE(Has(r, "blend mode: absent vs 0", false)) << Changes(r);
+    EXPECT_EQ(r.position.value, 0);
+    EXPECT_EQ(r.orientation.value, 0);
+  }
+}
+
+// One keyframe of one track turned by 10 degrees: the diff names the bone, the animation, the
+// keyframe's time and the angle. The track is the first of the first animation whose bone has
+// children (so that a tie with a descendant is possible) and at least 3 keyframes; the
+// keyframe is its middle one.
+TEST(SkeletonDiffCorpus, FindsARotatedKeyframe) {
+  for (const char* name : {"models/jaiqua.skeleton", "models/robot.skeleton",
+                           "models/penguin.skeleton", "packs/Sinbad/Sinbad.skeleton"}) {
+    SCOPED_TRACE(name);
+    const Skeleton a = ReadCorpus(name);
+    ASSERT_FALSE(a.animations.empty());
+    Skeleton b = a;
+    std::optional<std::pair<std::size_t, std::size_t>> at;  // animation, track
+    for (std::size_t ai = 0; ai < a.animations.size() && !at; ++ai)
+      for (std::size_t ti = 0; ti < a.animations[ai].tracks.size() && !at; ++ti) {
+        const model::BoneTrack& t = a.animations[ai].tracks[ti];
+        const bool has_child =
+            std::any_of(a.parents.begin(), a.parents.end(),
+                        [&](const model::BoneParent& p) { return p.parent == t.bone; });
+        if (has_child && t.keyframes.size() >= 3) at = {ai, ti};
+      }
+    ASSERT_TRUE(at);
+    model::BoneTrack& track = b.animations[at->first].tracks[at->second];
+    model::BoneKeyframe& key = track.keyframes[track.keyframes.size() / 2];
+    key.rotation = Mul(key.rotation, Rot(10, 0));
+    const std::string bone =
+        model::OgreName(a.bones[static_cast<std::size_t>(a.BoneIndex(track.bone))].name);
+
+    const SkeletonDiffReport r = DiffSkeletons(a, b, {});
+    EXPECT_TRUE(r.structure.empty()) << Changes(r);
+    EXPECT_FALSE(r.equivalent);
+    EXPECT_EQ(r.orientation.bone, bone);
+    EXPECT_NEAR(r.orientation.value, 10 * kPi / 180, 1e-5);
+    EXPECT_EQ(r.orientation.animation, model::OgreName(a.animations[at->first].name));
+    EXPECT_EQ(r.orientation.time, double{key.time});
+    EXPECT_GT(r.position.value, r.tolerance);
+    std::cout << name << ": bone " << r.orientation.bone << " in " << r.orientation.animation
+              << " at " << r.orientation.time << ": " << r.orientation.value * 180 / kPi
+              << " degrees; position " << r.position.value << " (" << r.position.bone << "), "
+              << r.samples << " poses\n";
+  }
 }
 
 }  // namespace

@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -18,6 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "formats/ogre_skeleton/ogre_skeleton.h"
+#include "src/base/diagnostics.h"
+#include "src/base/status.h"
 #include "src/model/skeleton.h"
 #include "tests/test_util.h"
 
@@ -26,185 +28,20 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// --- a minimal .skeleton reader and writer of our own, only for these tests -------------------
-// (little-endian, by content as Ogre reads; the synthetic skeletons go to Ogre through the
-// writer). TODO(wt-bin): use formats/ogre_skeleton once its reader and writer are on main.
+// --- files: the ogre_skeleton plug-in reads the corpus and writes the synthetic skeletons --------
 
-struct In {
-  const std::vector<std::uint8_t>& b;
-  std::size_t at = 0;
-  bool Left(std::size_t n) const { return at + n <= b.size(); }
-  std::uint16_t U16() {
-    std::uint16_t v = static_cast<std::uint16_t>(b.at(at) | b.at(at + 1) << 8);
-    at += 2;
-    return v;
-  }
-  std::uint32_t U32() {
-    std::uint32_t v = 0;
-    for (int i = 3; i >= 0; --i) v = v << 8 | b.at(at + static_cast<std::size_t>(i));
-    at += 4;
-    return v;
-  }
-  Float32 F32() { return Float32::FromBits(U32()); }
-  std::string Str() {
-    std::string s;
-    while (b.at(at) != '\n') s.push_back(static_cast<char>(b[at++]));
-    ++at;
-    return s;
-  }
-  Vec3 V3() { return {F32(), F32(), F32()}; }
-  Quat Q() { return {F32(), F32(), F32(), F32()}; }
-};
-
-Skeleton ReadForTest(const std::vector<std::uint8_t>& bytes) {
-  Skeleton s;
-  In in{bytes};
-  EXPECT_EQ(in.U16(), kSkeletonHeader);
-  s.source.version = in.Str();
-  while (in.Left(6)) {
-    const std::uint16_t id = in.U16();
-    const std::uint32_t length = in.U32();
-    if (id == kSkeletonBlendMode) {
-      s.blend_mode = in.U16();
-    } else if (id == kSkeletonBone) {
-      Bone& b = s.bones.emplace_back();
-      b.name = in.Str();
-      b.handle = in.U16();
-      b.position = in.V3();
-      b.orientation = in.Q();
-      if (length > 36) b.scale = in.V3();
-    } else if (id == kSkeletonBoneParent) {
-      BoneParent& p = s.parents.emplace_back();
-      p.child = in.U16();
-      p.parent = in.U16();
-    } else if (id == kSkeletonAnimation) {
-      SkeletonAnimation& a = s.animations.emplace_back();
-      a.name = in.Str();
-      a.length = in.F32();
-      std::uint16_t next = in.Left(6) ? in.U16() : 0;
-      std::uint32_t next_length = in.Left(4) ? in.U32() : 0;
-      if (next == kSkeletonAnimationBaseInfo) {
-        a.base_info = SkeletonBaseInfo{};
-        a.base_info->animation = in.Str();
-        a.base_info->time = in.F32();
-        next = in.Left(6) ? in.U16() : 0;
-        next_length = in.Left(4) ? in.U32() : 0;
-      }
-      while (next == kSkeletonAnimationTrack) {
-        BoneTrack& t = a.tracks.emplace_back();
-        t.bone = in.U16();
-        next = in.Left(6) ? in.U16() : 0;
-        next_length = in.Left(4) ? in.U32() : 0;
-        while (next == kSkeletonAnimationKeyframe) {
-          BoneKeyframe& k = t.keyframes.emplace_back();
-          k.time = in.F32();
-          k.rotation = in.Q();
-          k.translation = in.V3();
-          if (next_length > 38) k.scale = in.V3();
-          next = in.Left(6) ? in.U16() : 0;
-          next_length = in.Left(4) ? in.U32() : 0;
-        }
-      }
-      if (next != 0) in.at -= 6;  // given back, as Ogre does
-    } else if (id == kSkeletonAnimationLink) {
-      AnimationLink& l = s.links.emplace_back();
-      l.skeleton = in.Str();
-      l.scale = in.F32();
-    } else {
-      ADD_FAILURE() << "unexpected chunk id " << id << " at " << in.at - 6;
-      break;
-    }
-  }
-  return s;
+Skeleton ReadSkeleton(const std::vector<std::uint8_t>& bytes) {
+  Diagnostics diag;
+  Result<Skeleton> r = formats::ogre_skeleton::Read(bytes, diag);
+  EXPECT_TRUE(r.ok()) << r.status().ToString();
+  return r.ok() ? std::move(r).value() : Skeleton{};
 }
 
-struct Out {
-  std::vector<std::uint8_t> b;
-  void U16(std::uint16_t v) {
-    b.push_back(static_cast<std::uint8_t>(v));
-    b.push_back(static_cast<std::uint8_t>(v >> 8));
-  }
-  void U32(std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) b.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
-  }
-  void F32(Float32 f) { U32(f.bits()); }
-  void Str(const std::string& s) {
-    b.insert(b.end(), s.begin(), s.end());
-    b.push_back('\n');
-  }
-  template <std::size_t N>
-  void Floats(const std::array<Float32, N>& v) {
-    for (Float32 f : v) F32(f);
-  }
-  // Starts a chunk; returns where its length goes.
-  std::size_t Begin(std::uint16_t id) {
-    U16(id);
-    U32(0);
-    return b.size() - 6;
-  }
-  void End(std::size_t start, std::size_t minus = 0) {
-    const auto len = static_cast<std::uint32_t>(b.size() - start - minus);
-    for (int i = 0; i < 4; ++i)
-      b[start + 2 + static_cast<std::size_t>(i)] = std::uint8_t(len >> (8 * i));
-  }
-};
-
-std::vector<std::uint8_t> WriteForTest(const Skeleton& s) {
-  Out o;
-  o.U16(kSkeletonHeader);
-  o.Str(s.source.version);
-  if (s.blend_mode) {
-    const std::size_t c = o.Begin(kSkeletonBlendMode);
-    o.U16(*s.blend_mode);
-    o.End(c);
-  }
-  for (const Bone& b : s.bones) {
-    const std::size_t c = o.Begin(kSkeletonBone);
-    o.Str(b.name);
-    o.U16(b.handle);
-    o.Floats(b.position);
-    o.Floats(b.orientation);
-    if (b.scale) o.Floats(*b.scale);
-    o.End(c, b.name.size() + 1);  // Ogre's bone length leaves the name out
-  }
-  for (const BoneParent& p : s.parents) {
-    const std::size_t c = o.Begin(kSkeletonBoneParent);
-    o.U16(p.child);
-    o.U16(p.parent);
-    o.End(c);
-  }
-  for (const SkeletonAnimation& a : s.animations) {
-    const std::size_t c = o.Begin(kSkeletonAnimation);
-    o.Str(a.name);
-    o.F32(a.length);
-    if (a.base_info) {
-      const std::size_t bc = o.Begin(kSkeletonAnimationBaseInfo);
-      o.Str(a.base_info->animation);
-      o.F32(a.base_info->time);
-      o.End(bc);
-    }
-    for (const BoneTrack& t : a.tracks) {
-      const std::size_t tc = o.Begin(kSkeletonAnimationTrack);
-      o.U16(t.bone);
-      for (const BoneKeyframe& k : t.keyframes) {
-        const std::size_t kc = o.Begin(kSkeletonAnimationKeyframe);
-        o.F32(k.time);
-        o.Floats(k.rotation);
-        o.Floats(k.translation);
-        if (k.scale) o.Floats(*k.scale);
-        o.End(kc);
-      }
-      o.End(tc);
-    }
-    o.End(c);
-  }
-  for (const AnimationLink& l : s.links) {
-    const std::size_t c = o.Begin(kSkeletonAnimationLink);
-    o.Str(l.skeleton);
-    o.F32(l.scale);
-    o.End(c);
-  }
-  return o.b;
+std::vector<std::uint8_t> WriteSkeleton(const Skeleton& s) {
+  Diagnostics diag;
+  Result<std::vector<std::uint8_t>> r = formats::ogre_skeleton::Write(s, {}, diag);
+  EXPECT_TRUE(r.ok()) << r.status().ToString();
+  return r.ok() ? std::move(r).value() : std::vector<std::uint8_t>{};
 }
 
 // --- the Ogre oracle
@@ -403,7 +240,7 @@ TEST_P(CorpusPose, EveryAnimationAtEverySampleTimeIsOgres) {
   ASSERT_FALSE(OracleBinary().empty()) << "Ogre oracle not built (libogre-1.12-dev)";
   const std::filesystem::path file = testing::CorpusFile("ogre-media", GetParam());
   ASSERT_TRUE(std::filesystem::exists(file)) << "corpus file missing: " << file;
-  const Skeleton s = ReadForTest(testing::ReadBytes(file));
+  const Skeleton s = ReadSkeleton(testing::ReadBytes(file));
   ASSERT_FALSE(s.bones.empty());
   const std::vector<Query> queries = AllQueries(s);
   const Maxima m = CompareWithOgre(file, s, queries);
@@ -489,9 +326,11 @@ void ExpectOgreAgrees(const Skeleton& s, const std::string& what) {
   ASSERT_FALSE(OracleBinary().empty()) << "Ogre oracle not built (libogre-1.12-dev)";
   testing::TempDir dir;
   const std::filesystem::path file = dir / "synthetic.skeleton";
-  testing::WriteBytes(file, WriteForTest(s));
-  // The writer writes what the reader reads.
-  EXPECT_EQ(ReadForTest(testing::ReadBytes(file)), s);
+  testing::WriteBytes(file, WriteSkeleton(s));
+  // Ogre reads what we pose: the file holds `s`.
+  Skeleton back = ReadSkeleton(testing::ReadBytes(file));
+  back.source.format.clear();
+  EXPECT_EQ(back, s);
   std::vector<Query> queries = AllQueries(s);
   for (std::size_t a = 0; a < s.animations.size(); ++a)
     for (float t : {-3.0f, 0.0f, 0.25f, 1.0f, 1.5f, 2.0f, 2.5f, 3.0f, 3.5f, 4.0f, 7.0f})
