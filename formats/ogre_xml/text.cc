@@ -4,6 +4,7 @@
 
 #include <fast_float/fast_float.h>
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -46,13 +47,37 @@ bool ParseReal(std::string_view s, T& v) {
   return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(v);
 }
 
+// What Ogre reads from text we printed: a double parse rounded to float.
+float OgreParsedFloat(const char* begin, const char* end) {
+  double d = 0;
+  fast_float::from_chars(begin, end, d);
+  return static_cast<float>(d);
+}
+
+// isspace in the C locale, what strtod and strtol skip.
+bool IsCSpace(char c) { return c == ' ' || (c >= '\t' && c <= '\r'); }
+
+int DigitValue(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'z') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'Z') return c - 'A' + 10;
+  return 99;
+}
+
 }  // namespace
 
 std::size_t FormatFloat(char* buf, float v) {
   if (!std::isfinite(v))
     return static_cast<std::size_t>(
         std::snprintf(buf, 32, "bits:%08x", std::bit_cast<std::uint32_t>(v)));
-  return static_cast<std::size_t>(std::to_chars(buf, buf + 32, v).ptr - buf);
+  // The shortest text is exact through a float parse; Ogre parses as double and rounds that
+  // to float, which differs for 0x15ae43fd and 0x95ae43fd (ogre-skeleton-format.md 4.6). Nine
+  // significant digits are within 0.1 ulp of the float, so both parses give it back.
+  char* end = std::to_chars(buf, buf + 32, v).ptr;
+  if (std::bit_cast<std::uint32_t>(OgreParsedFloat(buf, end)) == std::bit_cast<std::uint32_t>(v))
+    return static_cast<std::size_t>(end - buf);
+  return static_cast<std::size_t>(
+      std::to_chars(buf, buf + 32, v, std::chars_format::general, 9).ptr - buf);
 }
 
 std::size_t FormatDouble(char* buf, double v) {
@@ -64,6 +89,62 @@ std::size_t FormatDouble(char* buf, double v) {
 
 std::size_t FormatUInt(char* buf, std::uint64_t v) {
   return static_cast<std::size_t>(std::to_chars(buf, buf + 24, v).ptr - buf);
+}
+
+std::size_t ParseOgreFloat(std::string_view s, float& v) {
+  const char* const begin = s.data();
+  const char* const end = begin + s.size();
+  const char* p = begin;
+  while (p != end && IsCSpace(*p)) ++p;
+  bool negative = false;
+  if (p != end && (*p == '+' || *p == '-')) negative = *p++ == '-';
+  double d = 0;
+  const char* used = nullptr;
+  const bool hex = end - p > 2 && p[0] == '0' && (p[1] == 'x' || p[1] == 'X') &&
+                   (DigitValue(p[2]) < 16 || (p[2] == '.' && end - p > 3 && DigitValue(p[3]) < 16));
+  if (hex) {
+    auto r = std::from_chars(p + 2, end, d, std::chars_format::hex);
+    if (r.ec == std::errc::result_out_of_range) {
+      // strtod's overflow and underflow: decide by the sign of the binary exponent.
+      const char* e = p + 2;
+      while (e != r.ptr && *e != 'p' && *e != 'P') ++e;
+      d = (e != r.ptr && e + 1 != r.ptr && e[1] == '-') ? 0.0 : HUGE_VAL;
+    }
+    used = r.ptr;
+  } else {
+    auto r = fast_float::from_chars(p, end, d);  // also inf, infinity, nan, nan(...)
+    if (r.ec == std::errc()) used = r.ptr;
+  }
+  if (used == nullptr || used == p) return 0;
+  v = static_cast<float>(negative ? -d : d);
+  return static_cast<std::size_t>(used - begin);
+}
+
+std::size_t ParseOgreInt(std::string_view s, std::int64_t& v) {
+  const char* const begin = s.data();
+  const char* const end = begin + s.size();
+  const char* p = begin;
+  while (p != end && IsCSpace(*p)) ++p;
+  bool negative = false;
+  if (p != end && (*p == '+' || *p == '-')) negative = *p++ == '-';
+  int base = 10;
+  if (end - p > 2 && p[0] == '0' && (p[1] == 'x' || p[1] == 'X') && DigitValue(p[2]) < 16) {
+    base = 16;
+    p += 2;
+  } else if (p != end && *p == '0') {
+    base = 8;
+  }
+  const char* digits = p;
+  std::uint64_t u = 0;
+  constexpr std::uint64_t kMax = std::uint64_t{1} << 62;  // saturates: callers check ranges
+  while (p != end && DigitValue(*p) < base) {
+    u = std::min(kMax,
+                 u * static_cast<std::uint64_t>(base) + static_cast<std::uint64_t>(DigitValue(*p)));
+    ++p;
+  }
+  if (p == digits) return 0;
+  v = negative ? -static_cast<std::int64_t>(u) : static_cast<std::int64_t>(u);
+  return static_cast<std::size_t>(p - begin);
 }
 
 bool ParseFloat(std::string_view s, float& v) { return ParseReal(s, v); }
