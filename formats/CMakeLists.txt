@@ -13,6 +13,7 @@ meshpress_layer(formats FOLDERS formats DEPENDS model base
     ogre_xml/writer.cc
     ogre_xml/skeleton_reader.cc
     ogre_xml/skeleton_writer.cc
+    ogre_xml/skeleton_dialect.cc
     ogre_skeleton/reader.cc
     ogre_skeleton/writer.cc
     max3ds/chunk_ids.cc
