@@ -15,7 +15,8 @@ meshpress_layer(model FOLDERS src/model DEPENDS base
     model/compact.cc
     model/faces.cc
     model/vertex_format.cc
-    model/skeleton.cc)
+    model/skeleton.cc
+    model/skeleton_pose.cc)
 
 meshpress_layer(geometry FOLDERS src/geometry DEPENDS base
   SOURCES
@@ -37,6 +38,7 @@ meshpress_layer(diff FOLDERS src/diff DEPENDS model base
     diff/bvh.cc
     diff/diff.cc
     diff/render.cc
+    diff/skeleton_diff.cc
     diff/surface.cc
     diff/web_error.cc)
 
