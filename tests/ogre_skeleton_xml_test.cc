@@ -9,7 +9,9 @@
 #include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <iostream>
 #include <map>
 #include <numbers>
 #include <random>
@@ -265,7 +267,8 @@ model::Skeleton Everything() {
 TEST(SkeletonXmlRoundTrip, EveryExtensionComesBackExactly) {
   const model::Skeleton s = Everything();
   Diagnostics diag;
-  ASSERT_TRUE(std::none_of(model::CheckSkeleton(s).begin(), model::CheckSkeleton(s).end(),
+  const std::vector<model::SkeletonFinding> findings = model::CheckSkeleton(s);
+  ASSERT_TRUE(std::none_of(findings.begin(), findings.end(),
                            [](const auto& f) { return f.severity == model::Severity::kError; }));
   const std::vector<std::uint8_t> xml = WriteXml(s);
   model::Skeleton back = ReadXmlOrDie(Text(xml), diag);
@@ -604,6 +607,306 @@ TEST(SkeletonXmlPrecedence, ChunkIndexAndOrderMustAgree) {
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("mp:order"), std::string::npos);
 }
+
+// --- the corpus, with the binary plug-in and OgreXMLConverter -------------------------------
+
+std::vector<fs::path> CorpusSkeletons() {
+  std::vector<fs::path> files;
+  for (const fs::path& p : testing::CorpusFiles("ogre-media/models"))
+    if (p.extension() == ".skeleton") files.push_back(p);
+  files.push_back(testing::CorpusFile("ogre-media", "packs/Sinbad/Sinbad.skeleton"));
+  return files;
+}
+
+TEST(SkeletonXmlCorpus, AllSevenSkeletonsAreThere) {
+  const std::vector<fs::path> files = CorpusSkeletons();
+  EXPECT_EQ(files.size(), 7u);
+  for (const fs::path& p : files) EXPECT_TRUE(fs::exists(p)) << p << " missing";
+}
+
+model::Skeleton ReadBinary(const std::vector<std::uint8_t>& bytes) {
+  Diagnostics diag;
+  Result<model::Skeleton> s = os::Read(bytes, diag);
+  if (!s.ok()) ADD_FAILURE() << s.status().ToString();
+  return s.ok() ? std::move(s).value() : model::Skeleton{};
+}
+
+// Where two skeletons first differ ("" when they are equal), for readable failures.
+std::string FirstDifference(const model::Skeleton& a, const model::Skeleton& b) {
+  if (a == b) return "";
+  if (!(a.source == b.source)) return "source";
+  if (a.blend_mode != b.blend_mode || a.blend_mode_declared_length != b.blend_mode_declared_length)
+    return "blend mode";
+  if (a.bones.size() != b.bones.size()) return "bone count";
+  for (std::size_t i = 0; i < a.bones.size(); ++i)
+    if (!(a.bones[i] == b.bones[i]))
+      return "bone " + std::to_string(i) + " '" + a.bones[i].name + "'";
+  if (a.parents != b.parents) return "parents";
+  if (a.animations.size() != b.animations.size()) return "animation count";
+  for (std::size_t i = 0; i < a.animations.size(); ++i) {
+    const auto &x = a.animations[i], &y = b.animations[i];
+    if (x.name != y.name || !(x.length == y.length) || x.base_info != y.base_info ||
+        x.declared_length != y.declared_length || x.tracks.size() != y.tracks.size())
+      return "animation " + x.name;
+    for (std::size_t t = 0; t < x.tracks.size(); ++t) {
+      if (x.tracks[t].bone != y.tracks[t].bone ||
+          x.tracks[t].keyframes.size() != y.tracks[t].keyframes.size())
+        return "animation " + x.name + " track " + std::to_string(t);
+      for (std::size_t k = 0; k < x.tracks[t].keyframes.size(); ++k)
+        if (!(x.tracks[t].keyframes[k] == y.tracks[t].keyframes[k]))
+          return "animation " + x.name + " track " + std::to_string(t) + " keyframe " +
+                 std::to_string(k);
+    }
+  }
+  if (a.links != b.links) return "links";
+  if (a.opaque_chunks != b.opaque_chunks) return "opaque chunks";
+  return "chunk order";
+}
+
+// OgreXMLConverter, in `dir`; its log on failure.
+bool Convert(const fs::path& in, const fs::path& out, bool xml_to_binary,
+             const testing::TempDir& dir) {
+  std::vector<std::string> argv = {"OgreXMLConverter", "-q"};
+  if (xml_to_binary) argv.push_back("-o");  // no animation optimiser (spec 4.5)
+  for (const std::string& a :
+       {std::string("-log"), (dir / "converter.log").string(), in.string(), out.string()})
+    argv.push_back(a);
+  testing::CommandResult r = testing::Run(argv, dir.path());
+  if (r.exit_code != 0 || !fs::exists(out)) {
+    ADD_FAILURE() << "OgreXMLConverter " << in << " -> " << out << " failed (exit " << r.exit_code
+                  << ")\n"
+                  << (fs::exists(dir / "converter.log") ? testing::ReadText(dir / "converter.log")
+                                                        : r.err);
+    return false;
+  }
+  return true;
+}
+
+class SkeletonXmlCorpus : public ::testing::TestWithParam<fs::path> {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(fs::exists(GetParam())) << GetParam() << " missing: the corpus is ../shared";
+  }
+};
+
+// How many floats of a skeleton need the 9-digit form (the shortest text fails Ogre's parse).
+std::size_t NineDigitFloats(const model::Skeleton& s) {
+  std::size_t n = 0;
+  auto count = [&](float v) {
+    char buf[40];
+    char* end = std::to_chars(buf, buf + 40, v).ptr;
+    *end = 0;
+    n += std::bit_cast<std::uint32_t>(OgreParse(buf)) != std::bit_cast<std::uint32_t>(v);
+  };
+  auto all = [&](const auto& arr) {
+    for (Float32 f : arr) count(f);
+  };
+  for (const model::Bone& b : s.bones) {
+    all(b.position);
+    all(b.orientation);
+    if (b.scale) all(*b.scale);
+    all(ox::OurAngleAxis(b.orientation).axis);
+    count(ox::OurAngleAxis(b.orientation).angle);
+  }
+  for (const model::SkeletonAnimation& a : s.animations) {
+    count(a.length);
+    for (const model::BoneTrack& t : a.tracks)
+      for (const model::BoneKeyframe& k : t.keyframes) {
+        count(k.time);
+        all(k.rotation);
+        all(k.translation);
+        if (k.scale) all(*k.scale);
+        all(ox::OurAngleAxis(k.rotation).axis);
+        count(ox::OurAngleAxis(k.rotation).angle);
+      }
+  }
+  return n;
+}
+
+// Acceptance 1: binary -> XML -> binary gives the file's own bytes.
+TEST_P(SkeletonXmlCorpus, BinaryToXmlToBinaryIsByteIdentical) {
+  const std::vector<std::uint8_t> original = testing::ReadBytes(GetParam());
+  const model::Skeleton s = ReadBinary(original);
+  const std::vector<std::uint8_t> xml = WriteXml(s);
+  Diagnostics diag;
+  Result<model::Skeleton> back = ox::ReadSkeleton(xml, diag);
+  ASSERT_TRUE(back.ok()) << back.status().ToString();
+  EXPECT_FALSE(diag.HasLoss()) << Warnings(diag);
+  EXPECT_EQ(FirstDifference(WithFormat(*back, s.source.format), s), "");
+  Result<std::vector<std::uint8_t>> bytes = os::Write(*back, {}, diag);
+  ASSERT_TRUE(bytes.ok()) << bytes.status().ToString();
+  EXPECT_EQ(testing::FirstDifference(*bytes, original), "");
+  std::cout << GetParam().filename().string() << ": " << NineDigitFloats(s)
+            << " printed floats needed 9 digits\n";
+}
+
+double RotationAngle(const model::Quat& a, const model::Quat& b) {
+  double dot = 0, na = 0, nb = 0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    dot += static_cast<double>(a[i]) * b[i];
+    na += static_cast<double>(a[i]) * a[i];
+    nb += static_cast<double>(b[i]) * b[i];
+  }
+  return 2 * std::acos(std::min(1.0, std::abs(dot) / std::sqrt(na * nb)));
+}
+
+double Largest(const model::Vec3& a, const model::Vec3& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < 3; ++i) d = std::max(d, std::abs(double(a[i]) - double(b[i])));
+  return d;
+}
+
+// Ogre's view of a skeleton: animations by name, keyframes stably by time, unset scales as 1.
+std::vector<const model::SkeletonAnimation*> ByName(const model::Skeleton& s) {
+  std::vector<const model::SkeletonAnimation*> v;
+  for (const auto& a : s.animations) v.push_back(&a);
+  std::sort(v.begin(), v.end(),
+            [](auto* x, auto* y) { return ox::PrintedName(x->name) < ox::PrintedName(y->name); });
+  return v;
+}
+std::vector<model::BoneKeyframe> ByTime(std::vector<model::BoneKeyframe> k) {
+  std::stable_sort(k.begin(), k.end(),
+                   [](const auto& x, const auto& y) { return x.time < y.time; });
+  return k;
+}
+model::Vec3 ScaleOf(const std::optional<model::Vec3>& s) { return s.value_or(V(1, 1, 1)); }
+
+// Acceptance 2, one way: OgreXMLConverter reads our XML into the original skeleton, within
+// 1e-5 (rotations: the angle between them, up to sign).
+// What OgreXMLConverter (-o) makes of our XML of `o` has o's bones (names as printed,
+// handles, parents), animations, tracks and keyframe counts, and o's values within 1e-5
+// (rotations: the angle between them, up to sign), compared after Ogre's sorting. Returns a
+// line with the numbers.
+std::string ExpectOgreReadsOurXmlAs(const model::Skeleton& o) {
+  if (!testing::HaveProgram("OgreXMLConverter")) {
+    ADD_FAILURE() << "OgreXMLConverter missing: run tools/install-deps.sh";
+    return "";
+  }
+  testing::TempDir dir;
+  testing::WriteBytes(dir / "ours.skeleton.xml", WriteXml(o));
+  if (!Convert(dir / "ours.skeleton.xml", dir / "ogre.skeleton", true, dir)) return "";
+  const model::Skeleton r = ReadBinary(testing::ReadBytes(dir / "ogre.skeleton"));
+  constexpr double kTolerance = 1e-5;
+  double worst_rotation = 0, worst_value = 0;
+  std::size_t rotations = 0, exact_rotations = 0;
+  auto rotation = [&](const model::Quat& a, const model::Quat& b, const std::string& what) {
+    const double angle = RotationAngle(a, b);
+    worst_rotation = std::max(worst_rotation, angle);
+    ++rotations;
+    exact_rotations += a == b;
+    EXPECT_LT(angle, kTolerance) << what;
+  };
+  auto value = [&](double d, const std::string& what) {
+    worst_value = std::max(worst_value, d);
+    EXPECT_LT(d, kTolerance) << what;
+  };
+
+  EXPECT_EQ(r.bones.size(), o.bones.size());
+  EXPECT_EQ(r.parents.size(), o.parents.size());
+  std::map<std::uint16_t, std::uint16_t> parents_o, parents_r;
+  for (const auto& p : o.parents) parents_o[p.child] = p.parent;
+  for (const auto& p : r.parents) parents_r[p.child] = p.parent;
+  EXPECT_EQ(parents_o, parents_r);
+  for (const model::Bone& b : o.bones) {
+    const int i = r.BoneIndex(b.handle);
+    if (i < 0) {
+      ADD_FAILURE() << "Ogre lost bone " << b.handle;
+      return "";
+    }
+    const model::Bone& rb = r.bones[static_cast<std::size_t>(i)];
+    const std::string what = "bone " + b.name;
+    EXPECT_EQ(rb.name, ox::PrintedName(b.name));
+    value(Largest(rb.position, b.position), what);
+    rotation(b.orientation, rb.orientation, what);
+    value(Largest(ScaleOf(rb.scale), ScaleOf(b.scale)), what);
+  }
+  const auto anims_o = ByName(o), anims_r = ByName(r);
+  if (anims_r.size() != anims_o.size()) {
+    ADD_FAILURE() << anims_r.size() << " animations, not " << anims_o.size();
+    return "";
+  }
+  for (std::size_t a = 0; a < anims_o.size(); ++a) {
+    const model::SkeletonAnimation &x = *anims_o[a], &y = *anims_r[a];
+    EXPECT_EQ(y.name, ox::PrintedName(x.name));
+    value(std::abs(double(x.length) - double(y.length)), x.name + " length");
+    EXPECT_EQ(y.tracks.size(), x.tracks.size()) << x.name;
+    for (const model::BoneTrack& tx : x.tracks) {
+      auto ty = std::find_if(y.tracks.begin(), y.tracks.end(),
+                             [&](const auto& t) { return t.bone == tx.bone; });
+      if (ty == y.tracks.end()) {
+        ADD_FAILURE() << x.name << ": Ogre lost the track of bone " << tx.bone;
+        continue;
+      }
+      const auto kx = ByTime(tx.keyframes), ky = ByTime(ty->keyframes);
+      if (ky.size() != kx.size()) {
+        ADD_FAILURE() << x.name << " bone " << tx.bone << ": " << ky.size() << " keyframes, not "
+                      << kx.size();
+        continue;
+      }
+      for (std::size_t k = 0; k < kx.size(); ++k) {
+        const std::string what =
+            x.name + " bone " + std::to_string(tx.bone) + " key " + std::to_string(k);
+        value(std::abs(double(kx[k].time) - double(ky[k].time)), what);
+        value(Largest(kx[k].translation, ky[k].translation), what);
+        value(Largest(ScaleOf(kx[k].scale), ScaleOf(ky[k].scale)), what);
+        rotation(kx[k].rotation, ky[k].rotation, what);
+      }
+    }
+  }
+  // Ogre keeps the first link to a skeleton.
+  std::vector<model::AnimationLink> links;
+  for (const model::AnimationLink& l : o.links)
+    if (std::none_of(links.begin(), links.end(),
+                     [&](const auto& x) { return x.skeleton == ox::PrintedName(l.skeleton); }))
+      links.push_back({ox::PrintedName(l.skeleton), l.scale, {}});
+  EXPECT_EQ(r.links, links);
+  char numbers[160];
+  std::snprintf(numbers, sizeof numbers,
+                "%zu rotations, %zu bit for bit, largest angle %.3g rad; largest other "
+                "difference %.3g",
+                rotations, exact_rotations, worst_rotation, worst_value);
+  return numbers;
+}
+
+TEST_P(SkeletonXmlCorpus, OgreReadsOurXmlAsTheOriginal) {
+  const std::string numbers = ExpectOgreReadsOurXmlAs(ReadBinary(testing::ReadBytes(GetParam())));
+  std::cout << GetParam().filename().string() << ": " << numbers << "\n";
+}
+
+// Every extension we write leaves Ogre's reading alone (and the hand-built skeleton's odd
+// values: w = -1, non-unit quaternions, unit scales, raw names, an unknown chunk).
+TEST(SkeletonXmlRoundTrip, OgreReadsEveryExtension) { ExpectOgreReadsOurXmlAs(Everything()); }
+
+// Acceptance 2, the other way: OgreXMLConverter's XML of a skeleton reads into exactly what
+// OgreXMLConverter itself makes of that XML (bit for bit).
+TEST_P(SkeletonXmlCorpus, WeReadOgresXmlAsOgreReadsIt) {
+  ASSERT_TRUE(testing::HaveProgram("OgreXMLConverter")) << "run tools/install-deps.sh";
+  testing::TempDir dir;
+  fs::copy_file(GetParam(), dir / "in.skeleton");
+  ASSERT_TRUE(Convert(dir / "in.skeleton", dir / "ogre.skeleton.xml", false, dir));
+  ASSERT_TRUE(Convert(dir / "ogre.skeleton.xml", dir / "ogre.skeleton", true, dir));
+  Diagnostics diag;
+  Result<model::Skeleton> ours =
+      ox::ReadSkeleton(testing::ReadBytes(dir / "ogre.skeleton.xml"), diag);
+  ASSERT_TRUE(ours.ok()) << ours.status().ToString();
+  EXPECT_FALSE(diag.HasLoss()) << Warnings(diag);
+  const model::Skeleton ogre = ReadBinary(testing::ReadBytes(dir / "ogre.skeleton"));
+  EXPECT_EQ(FirstDifference(WithFormat(*ours, ogre.source.format), ogre), "");
+  std::size_t rotations = ogre.bones.size();
+  for (const auto& a : ogre.animations)
+    for (const auto& t : a.tracks) rotations += t.keyframes.size();
+  std::cout << GetParam().filename().string() << ": " << rotations
+            << " rotations read as Ogre builds them\n";
+}
+
+std::string SkeletonName(const ::testing::TestParamInfo<fs::path>& info) {
+  std::string n = info.param.filename().string();
+  std::replace_if(
+      n.begin(), n.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+  return n;
+}
+INSTANTIATE_TEST_SUITE_P(Corpus, SkeletonXmlCorpus, ::testing::ValuesIn(CorpusSkeletons()),
+                         SkeletonName);
 
 }  // namespace
 }  // namespace meshpress
