@@ -5,6 +5,7 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cstring>
 #include <map>
@@ -54,6 +55,10 @@ class SkeletonXmlReader {
   const char* NsAttr(const XMLElement* e, const char* local) const {
     return ours_ ? e->Attribute(Ns(local).c_str()) : nullptr;
   }
+  // The two on every chunk element and every rotation, spelled once.
+  const char* NsAttr(const XMLElement* e, const std::string& full) const {
+    return ours_ ? e->Attribute(full.c_str()) : nullptr;
+  }
   // A float as Ogre reads it: a missing attribute is `missing`, text that is not a number 0.
   float Real(const XMLElement* e, const char* element, const char* name, float missing = 0);
   Status Handle(const XMLElement* e, std::uint16_t& handle);
@@ -82,6 +87,7 @@ class SkeletonXmlReader {
   tinyxml2::XMLDocument doc_;
   bool ours_ = false;
   std::string prefix_;
+  std::string ns_len_, ns_q_;  // "mp:len", "mp:q" (or another prefix)
   model::Skeleton s_;
 
   // Bone handles by the text of their name attribute; -1 when two bones print the same.
@@ -179,7 +185,7 @@ Status SkeletonXmlReader::Handle(const XMLElement* e, std::uint16_t& handle) {
 
 Status SkeletonXmlReader::Length(const XMLElement* e,
                                  std::optional<std::uint32_t>& declared) const {
-  const char* s = NsAttr(e, "len");
+  const char* s = NsAttr(e, ns_len_);
   if (s == nullptr) return Status::Ok();
   std::uint64_t v = 0;
   if (!ParseUInt(s, 0xFFFFFFFFu, v))
@@ -217,7 +223,7 @@ Status SkeletonXmlReader::Rotation(const XMLElement* r, bool bone, model::Quat& 
   const XMLElement* axis = r ? r->FirstChildElement("axis") : nullptr;
   if (r && !axis && !bone)
     return Error(r, "missing <axis> (OgreXMLConverter fails: \"Missing 'axis' element\")");
-  if (const char* exact = r ? NsAttr(r, "q") : nullptr) {
+  if (const char* exact = r ? NsAttr(r, ns_q_) : nullptr) {
     model::Quat mine;
     std::string_view rest = exact;
     for (Float32& f : mine) {
@@ -226,12 +232,17 @@ Status SkeletonXmlReader::Rotation(const XMLElement* r, bool bone, model::Quat& 
       f = v;
     }
     if (!NextToken(rest).empty()) return Error(r, Ns("q") + " needs four numbers x y z w");
-    // mp:q stands only while the standard attributes are what we wrote for it.
+    // mp:q stands only while the standard attributes still read (as Ogre reads them) as what
+    // we wrote for it. Our text of a float reads back as that float, so comparing values is
+    // comparing with our text, but for respellings of the same number.
     const AngleAxis aa = OurAngleAxis(mine);
     auto same = [](const XMLElement* e, const char* attr, float v) {
-      char buf[40];
       const char* s = e ? e->Attribute(attr) : nullptr;
-      return s && std::string_view(s) == std::string_view(buf, FormatFloat(buf, v));
+      if (s == nullptr) return false;
+      float read = 0;
+      const std::size_t used = ParseOgreFloat(s, read);
+      return used > 0 && OnlyBlanks(s + used) &&
+             std::bit_cast<std::uint32_t>(read) == std::bit_cast<std::uint32_t>(v);
     };
     if (same(r, "angle", aa.angle) && same(axis, "x", aa.axis[0]) && same(axis, "y", aa.axis[1]) &&
         same(axis, "z", aa.axis[2])) {
@@ -582,6 +593,8 @@ Result<model::Skeleton> SkeletonXmlReader::Run() {
     if (n.starts_with("xmlns:") && kNamespace == a->Value()) {
       ours_ = true;
       prefix_ = std::string(n.substr(6)) + ":";
+      ns_len_ = Ns("len");
+      ns_q_ = Ns("q");
     }
   }
   s_.source.format = "ogre-skeleton-xml";
