@@ -562,6 +562,17 @@ TEST(SkeletonXmlPrecedence, EditedAngleAxisWinsOverMpQWithAWarning) {
   EXPECT_TRUE(back.bones[3].orientation == s.bones[3].orientation);
 }
 
+TEST(SkeletonXmlPrecedence, ARespelledNumberIsNotAnEdit) {
+  const model::Skeleton s = Everything();
+  const std::string xml = Text(WriteXml(s));
+  // Bone 1's angle is pi/2 as a float: 1.5707964 and 1.57079637 are the same float.
+  const std::string edited = Replace(xml, "<rotation angle=\"1.5707964\" mp:q=\"0 1 0 1\">",
+                                     "<rotation angle=\"1.57079637 \" mp:q=\"0 1 0 1\">");
+  Diagnostics diag;
+  EXPECT_TRUE(ReadXmlOrDie(edited, diag).bones[1].orientation == s.bones[1].orientation);
+  EXPECT_FALSE(diag.HasLoss()) << Warnings(diag);
+}
+
 TEST(SkeletonXmlPrecedence, EditedNamesAndBlendModeWinWithAWarning) {
   const std::string xml = Text(WriteXml(Everything()));
   std::string edited = Replace(xml, "name=\"child\" mp:rawname", "name=\"kid\" mp:rawname");
