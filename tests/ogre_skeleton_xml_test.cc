@@ -468,7 +468,11 @@ TEST(SkeletonXmlOgreDialect, MissingNumbersAreZeroAndTextAfterANumberIsIgnored) 
   EXPECT_EQ(s.animations[0].length.value, 0.0f);
   EXPECT_TRUE(Warned(diag, "numbers", "<position> without y: read as 0", false)) << Warnings(diag);
   EXPECT_TRUE(Warned(diag, "numbers", "<animation> without length: read as 0", false));
-  EXPECT_TRUE(Warned(diag, "numbers", "the text after \"1.5\" is ignored", true));
+  EXPECT_TRUE(Warned(diag, "numbers",
+                     "<position> x: the text after the number is ignored, as Ogre does "
+                     "(x=\"1.5abc\") (line ",
+                     true))
+      << Warnings(diag);
 }
 
 TEST(SkeletonXmlOgreDialect, WithoutBoneHierarchyIsAnErrorSayingWhy) {

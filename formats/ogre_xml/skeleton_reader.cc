@@ -46,8 +46,10 @@ class SkeletonXmlReader {
     return InvalidInput("<" + std::string(e->Name()) + ">: " + message,
                         "line " + std::to_string(Line(e)));
   }
-  // Notes and warnings of one kind are told once, with a count and the first line.
-  void Tell(bool loss, const std::string& part, const std::string& message, int line);
+  // Notes and warnings of one kind are told once, with a count, the first line and the first
+  // `example` (the text that caused it).
+  void Tell(bool loss, const std::string& part, const std::string& message, int line,
+            const std::string& example = "");
   void FlushTallies();
 
   // --- attributes ---
@@ -101,7 +103,7 @@ class SkeletonXmlReader {
 
   struct Tally {
     bool loss = false;
-    std::string part, message;
+    std::string part, message, example;
     int first_line = 0;
     std::size_t count = 0;
   };
@@ -110,16 +112,16 @@ class SkeletonXmlReader {
 };
 
 void SkeletonXmlReader::Tell(bool loss, const std::string& part, const std::string& message,
-                             int line) {
+                             int line, const std::string& example) {
   auto [it, fresh] = tally_index_.emplace(part + '\n' + message, tallies_.size());
-  if (fresh) tallies_.push_back({loss, part, message, line, 0});
+  if (fresh) tallies_.push_back({loss, part, message, example, line, 0});
   ++tallies_[it->second].count;
 }
 
 void SkeletonXmlReader::FlushTallies() {
   for (const Tally& t : tallies_) {
-    std::string m =
-        t.message + (t.count > 1 ? " (" + std::to_string(t.count) + " times, first at line " +
+    std::string m = t.message + (t.example.empty() ? "" : " (" + t.example + ")") +
+                    (t.count > 1 ? " (" + std::to_string(t.count) + " times, first at line " +
                                        std::to_string(t.first_line) + ")"
                                  : " (line " + std::to_string(t.first_line) + ")");
     t.loss ? diag_.Warn(t.part, std::move(m)) : diag_.Note(t.part, std::move(m));
@@ -142,17 +144,17 @@ float SkeletonXmlReader::Real(const XMLElement* e, const char* element, const ch
   float v = 0;
   const std::size_t used = ParseOgreFloat(s, v);
   if (used == 0) {
-    Tell(true, "numbers",
-         std::string("<") + element + "> " + name + "=\"" + s +
-             "\" is not a number: read as 0, as Ogre does",
-         line);
+    Tell(
+        true, "numbers",
+        std::string("<") + element + "> " + name + " that is not a number: read as 0, as Ogre does",
+        line, std::string(name) + "=\"" + s + "\"");
     return 0;
   }
   if (!OnlyBlanks(s + used))
     Tell(true, "numbers",
-         std::string("<") + element + "> " + name + "=\"" + s + "\": the text after \"" +
-             std::string(s, used) + "\" is ignored, as Ogre does",
-         line);
+         std::string("<") + element + "> " + name +
+             ": the text after the number is ignored, as Ogre does",
+         line, std::string(name) + "=\"" + s + "\"");
   return v;
 }
 
@@ -167,15 +169,13 @@ Status SkeletonXmlReader::Handle(const XMLElement* e, std::uint16_t& handle) {
   const std::size_t used = ParseOgreInt(s, v);
   if (used == 0 || !OnlyBlanks(s + used)) {
     if (!ours_ && used == 0) {
-      Tell(true, "bones", std::string("<bone> id=\"") + s + "\" is not a number: handle 0",
-           Line(e));
+      Tell(true, "bones", "<bone> id that is not a number: handle 0, as Ogre reads it", Line(e),
+           std::string("id=\"") + s + "\"");
       return Status::Ok();
     }
     if (ours_ || used == 0) return Error(e, std::string("id=\"") + s + "\" is not a bone handle");
-    Tell(true, "bones",
-         std::string("<bone> id=\"") + s + "\": the text after \"" + std::string(s, used) +
-             "\" is ignored, as Ogre does",
-         Line(e));
+    Tell(true, "bones", "<bone> id: the text after the number is ignored, as Ogre does", Line(e),
+         std::string("id=\"") + s + "\"");
   }
   if (v < 0 || v > 0xFFFF)
     return Error(e, std::string("id=\"") + s + "\" is not a handle from 0 to 65535");
