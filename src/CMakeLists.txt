@@ -16,7 +16,8 @@ meshpress_layer(model FOLDERS src/model DEPENDS base
     model/faces.cc
     model/vertex_format.cc
     model/skeleton.cc
-    model/skeleton_pose.cc)
+    model/skeleton_pose.cc
+    model/bone_link.cc)
 
 meshpress_layer(geometry FOLDERS src/geometry DEPENDS base
   SOURCES

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "src/model/asset.h"
+#include "src/model/skeleton.h"
 
 namespace meshpress::model {
 
@@ -23,6 +24,11 @@ struct SourceFile {
 struct BundleMesh {
   SourceFile file;
   Asset asset;
+};
+
+struct BundleSkeleton {
+  SourceFile file;
+  Skeleton skeleton;
 };
 
 enum class ReferenceKind : std::uint8_t {
@@ -51,11 +57,24 @@ struct Reference {
   std::string part;      // that part, in Warning::part's words: "skeleton", "materials"...
   std::optional<std::filesystem::path> path;  // the file it resolved to; none: not found
   Resolution resolution;                      // how `path` was found
+  bool from_caller = false;  // `path` was given by the caller (--skeleton), not resolved
+  // When the file was read: its index in the Bundle's list of its kind (skeletons...).
+  std::optional<std::size_t> loaded;
+  std::string load_error;  // why a found file could not be read; empty when read or not tried
 };
 
+// A job's files: a mesh with what it links, or a skeleton file of its own.
 struct Bundle {
-  std::vector<BundleMesh> meshes;  // one per mesh file of the job (one today)
+  std::vector<BundleMesh> meshes;         // one per mesh file of the job (one today)
+  std::vector<BundleSkeleton> skeletons;  // linked by a mesh, or the job's own file
   std::vector<Reference> references;
+
+  // The reference of `kind` made by mesh `mesh`, or nullptr.
+  const Reference* Find(ReferenceKind kind, std::size_t mesh = 0) const {
+    for (const Reference& r : references)
+      if (r.kind == kind && r.mesh == mesh) return &r;
+    return nullptr;
+  }
 };
 
 }  // namespace meshpress::model

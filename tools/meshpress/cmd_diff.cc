@@ -43,30 +43,54 @@ void PrintDiff(const diff::DiffReport& r) {
   }
 }
 
+void PrintSkeletonDiff(const diff::SkeletonDiffReport& r) {
+  std::printf("%-22s %s\n", "result", r.equivalent ? "equivalent" : "different");
+  auto deviation = [](const char* what, const diff::BoneDeviation& d, double tolerance) {
+    std::printf("%-22s %.9g (tolerance %.3g)", what, d.value, tolerance);
+    if (d.value > 0 && d.binding) std::printf(", bone '%s' in the binding pose", d.bone.c_str());
+    if (d.value > 0 && !d.binding)
+      std::printf(", bone '%s', animation '%s' at %.9g s", d.bone.c_str(), d.animation.c_str(),
+                  d.time);
+    std::printf("\n");
+  };
+  deviation("position", r.position, r.tolerance);
+  deviation("orientation (rad)", r.orientation, r.orientation_tolerance);
+  deviation("scale", r.scale, r.scale_tolerance);
+  std::printf("%-22s %zu poses, extent %.6g\n", "sampled", r.samples, r.extent);
+  for (const diff::StructuralChange& c : r.structure)
+    std::printf("%-22s %s%s\n", "structure", c.what.c_str(),
+                c.significant ? "" : " (informational)");
+}
+
 }  // namespace
 
 void AddDiffCommand(CLI::App& app, int& exit_code) {
   struct Args {
     std::string a, b, image;
     bool json = false, relative = false;
-    double tolerance = -1, attribute_tolerance = 1e-6;
+    double tolerance = -1, attribute_tolerance = 1e-6, orientation_tolerance = 1e-6;
     std::uint64_t samples = 200000;
     InputOptions input;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("diff",
-                                     "Compare two meshes: exit 0 when equivalent within the "
-                                     "tolerance, 1 when different, 2 on error");
-  cmd->add_option("A", args->a, "First mesh (the reference)")->required();
-  cmd->add_option("B", args->b, "Second mesh")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "diff",
+      "Compare two meshes, or two skeletons (structure and posed bones): exit 0 when "
+      "equivalent within the tolerance, 1 when different, 2 on error");
+  cmd->add_option("A", args->a, "First mesh or skeleton (the reference)")->required();
+  cmd->add_option("B", args->b, "Second mesh or skeleton")->required();
   cmd->add_flag("--json", args->json, "Machine-readable report");
   cmd->add_option("--tolerance", args->tolerance,
                   "Largest distance still equivalent, in model units (default: 1e-6 of A's "
-                  "diagonal)")
+                  "diagonal; of skeletons: of the farthest bone's distance from the origin)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--relative", args->relative, "--tolerance is a fraction of A's diagonal");
   cmd->add_option("--attribute-tolerance", args->attribute_tolerance,
                   "Largest UV, normal or colour deviation still equivalent (default 1e-6)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--orientation-tolerance", args->orientation_tolerance,
+                  "Skeletons: largest bone orientation difference still equivalent, in radians "
+                  "(default 1e-6)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--samples", args->samples, "Area-weighted samples per surface (default 200000)");
   cmd->add_option("--image", args->image, "Write a before/after/heat-map PNG");
@@ -76,22 +100,26 @@ void AddDiffCommand(CLI::App& app, int& exit_code) {
     request.a = Input(args->a, args->input);
     request.b = Input(args->b, args->input);
     if (args->tolerance >= 0) {
-      request.options.tolerance = args->tolerance;
-      request.options.relative = args->relative;
+      request.options.tolerance = request.skeleton_options.tolerance = args->tolerance;
+      request.options.relative = request.skeleton_options.relative = args->relative;
     }
+    request.skeleton_options.orientation_tolerance = args->orientation_tolerance;
     request.options.attribute_tolerance = args->attribute_tolerance;
     request.options.samples = args->samples;
     request.image_path = args->image;
     pipeline::DiffResult r = pipeline::Diff(request);
     if (r.compared) {
-      if (args->json) {
+      if (r.skeletons && args->json)
+        std::fputs(pipeline::SkeletonDiffJson(args->a, args->b, r.skeleton_report).c_str(), stdout);
+      else if (r.skeletons)
+        PrintSkeletonDiff(r.skeleton_report);
+      else if (args->json)
         std::fputs(pipeline::DiffJson(args->a, args->b, r.report).c_str(), stdout);
-      } else {
+      else
         PrintDiff(r.report);
-      }
     }
     exit_code = Finish(r.outcome, ErrorExits::kAllInput);
-    if (exit_code == kExitOk) exit_code = r.report.equivalent ? 0 : 1;
+    if (exit_code == kExitOk) exit_code = r.equivalent() ? 0 : 1;
   });
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `meshpress info IN [--json]`: what a mesh file holds.
+// `meshpress info IN [--json]`: what a mesh or skeleton file holds; for a mesh, whether its
+// linked skeleton is there and fits its bone assignments.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
@@ -43,28 +44,73 @@ void PrintInfo(const std::string& path, const model::Asset& a) {
   std::printf("  present: %s\n", parts.empty() ? "(none)" : parts.c_str());
 }
 
+void PrintSkeletonInfo(const std::string& path, const model::Skeleton& s,
+                       const std::vector<model::SkeletonFinding>& findings) {
+  const model::SkeletonStats stats = model::ComputeStats(s);
+  std::printf("%s: %s %s, %s-endian\n", path.c_str(), s.source.format.c_str(),
+              s.source.version.c_str(), s.source.byte_order == ByteOrder::kBig ? "big" : "little");
+  std::string roots;
+  for (std::uint16_t h : model::RootBones(s))
+    roots += (roots.empty() ? "" : ", ") +
+             model::OgreName(s.bones[static_cast<std::size_t>(s.BoneIndex(h))].name);
+  std::printf("  %zu bones (%zu with a scale), roots: %s\n", stats.bones, stats.bone_scales,
+              roots.empty() ? "(none)" : roots.c_str());
+  if (s.blend_mode)
+    std::printf("  blend mode %u (%s)\n", *s.blend_mode,
+                *s.blend_mode == 0 ? "average" : "cumulative");
+  std::printf("  %zu animations, %zu tracks, %zu keyframes (%zu with a scale)\n", stats.animations,
+              stats.tracks, stats.keyframes, stats.keyframe_scales);
+  for (const model::SkeletonAnimation& a : s.animations) {
+    std::size_t keyframes = 0;
+    for (const model::BoneTrack& t : a.tracks) keyframes += t.keyframes.size();
+    std::printf("  animation '%s': length %.9g s, %zu tracks, %zu keyframes%s\n",
+                model::OgreName(a.name).c_str(), static_cast<double>(a.length.value),
+                a.tracks.size(), keyframes, a.base_info ? ", relative to a base pose" : "");
+  }
+  for (const model::AnimationLink& l : s.links)
+    std::printf("  link to '%s', scale %.9g\n", model::OgreName(l.skeleton).c_str(),
+                static_cast<double>(l.scale.value));
+  if (!s.opaque_chunks.empty()) std::printf("  %zu unknown chunks kept\n", s.opaque_chunks.size());
+  for (const model::SkeletonFinding& f : findings)
+    std::printf("  %s: %s\n", f.severity == model::Severity::kWarning ? "warning" : "note",
+                f.message.c_str());
+}
+
 }  // namespace
 
 void AddInfoCommand(CLI::App& app, int& exit_code) {
   struct Args {
-    std::string in;
+    std::string in, skeleton;
     bool json = false;
     InputOptions input;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("info", "Describe a mesh file");
+  CLI::App* cmd = app.add_subcommand("info", "Describe a mesh or skeleton file");
   cmd->add_option("IN", args->in, "Input file")->required();
   cmd->add_flag("--json", args->json, "Machine-readable output");
+  cmd->add_option("--skeleton", args->skeleton,
+                  "The mesh's skeleton file (default: the one its link names, next to it)");
   AddInputOptions(cmd, args->input);
   cmd->callback([args, &exit_code] {
-    pipeline::InfoResult r = pipeline::Info({Input(args->in, args->input)});
+    pipeline::InfoRequest request{Input(args->in, args->input)};
+    request.input.skeleton_path = args->skeleton;
+    pipeline::InfoResult r = pipeline::Info(request);
     exit_code = Finish(r.outcome);
     if (exit_code != kExitOk) return;
+    if (r.bundle.meshes.empty()) {
+      const model::Skeleton& skeleton = r.bundle.skeletons[0].skeleton;
+      if (args->json)
+        std::fputs(pipeline::SkeletonInfoJson(args->in, skeleton, r.findings).c_str(), stdout);
+      else
+        PrintSkeletonInfo(args->in, skeleton, r.findings);
+      return;
+    }
     const model::Asset& asset = r.bundle.meshes[0].asset;
     if (args->json) {
-      std::fputs(pipeline::InfoJson(args->in, asset).c_str(), stdout);
+      std::fputs(pipeline::InfoJson(args->in, asset, r.link).c_str(), stdout);
     } else {
       PrintInfo(args->in, asset);
+      if (r.link) std::printf("  %s\n", pipeline::Describe(*r.link).c_str());
     }
   });
 }

@@ -8,15 +8,76 @@
 #include "tools/pipeline/resolve.h"
 
 namespace meshpress::pipeline {
+namespace {
+
+// "PATH, offset 0x..: ..." for an error of reading `path`.
+Status InFile(const Status& s, const std::string& path) {
+  return s.At(path + (s.location().empty() ? "" : ", " + s.location()));
+}
+
+// Resolves (or takes from the caller) the skeleton mesh 0 links, and reads it when asked.
+Status AddSkeleton(const LoadRequest& request, const Resolver& resolver, model::Bundle& bundle,
+                   Diagnostics& diag) {
+  const model::Asset& mesh = bundle.meshes[0].asset;
+  if (!mesh.skeleton && request.skeleton_path.empty()) return Status();
+  model::Reference& r = bundle.references.emplace_back();
+  r.kind = model::ReferenceKind::kSkeleton;
+  r.name = mesh.skeleton.value_or("");
+  r.mesh = 0;
+  r.part = "skeleton";
+  if (!request.skeleton_path.empty()) {
+    r.path = request.skeleton_path;
+    r.from_caller = true;
+  } else if (std::optional<Found> found = resolver.Find(r.name)) {
+    r.path = std::move(found->path);
+    r.resolution = found->resolution;
+  }
+  if (!request.read_skeleton || !r.path) return Status();
+  Diagnostics skeleton_diag;
+  Result<model::BundleSkeleton> skeleton =
+      LoadSkeleton(r.path->string(), request.options, skeleton_diag);
+  if (!skeleton.ok()) {
+    if (r.from_caller) return skeleton.status();
+    r.load_error = skeleton.status().ToString();
+    diag.Note("skeleton", "the linked skeleton '" + r.name + "' cannot be read: " + r.load_error);
+    return Status();
+  }
+  for (const Warning& w : skeleton_diag.warnings())
+    diag.Note(w.part, r.path->filename().string() + ": " + w.message);
+  r.loaded = bundle.skeletons.size();
+  bundle.skeletons.push_back(std::move(skeleton).value());
+  return Status();
+}
+
+}  // namespace
+
+Result<model::BundleSkeleton> LoadSkeleton(const std::string& path,
+                                           const formats::ReadOptions& options, Diagnostics& diag) {
+  ASSIGN_OR_RETURN(FileBytes file, FileBytes::Open(path));
+  Result<model::Skeleton> skeleton = formats::ReadSkeleton(path, file.bytes(), diag, options);
+  if (!skeleton.ok()) return InFile(skeleton.status(), path);
+  model::BundleSkeleton out;
+  out.file.path = path;
+  out.file.format = skeleton->source.format;
+  out.skeleton = std::move(skeleton).value();
+  return out;
+}
 
 Result<model::Bundle> Load(const LoadRequest& request, Diagnostics& diag) {
   const std::string& path = request.path;
+  const formats::Format* format = formats::FindFormatByPath(path);
+  if (format != nullptr && format->is_skeleton()) {
+    if (!request.accept_skeleton)
+      return InvalidInput("'" + path + "' is a skeleton (" + std::string(format->id) +
+                          "); this command needs a mesh");
+    ASSIGN_OR_RETURN(model::BundleSkeleton skeleton, LoadSkeleton(path, request.options, diag));
+    model::Bundle bundle;
+    bundle.skeletons.push_back(std::move(skeleton));
+    return bundle;
+  }
   ASSIGN_OR_RETURN(FileBytes file, FileBytes::Open(path));
   Result<model::Asset> asset = formats::ReadAsset(path, file.bytes(), diag, request.options);
-  if (!asset.ok()) {
-    const Status& s = asset.status();
-    return s.At(path + (s.location().empty() ? "" : ", " + s.location()));
-  }
+  if (!asset.ok()) return InFile(asset.status(), path);
   model::Bundle bundle;
   model::BundleMesh& mesh = bundle.meshes.emplace_back();
   mesh.file.path = path;
@@ -26,26 +87,29 @@ Result<model::Bundle> Load(const LoadRequest& request, Diagnostics& diag) {
   std::vector<std::filesystem::path> folders{std::filesystem::path(path).parent_path()};
   folders.insert(folders.end(), request.search_folders.begin(), request.search_folders.end());
   const Resolver resolver(std::move(folders));
-  if (mesh.asset.skeleton) {
-    model::Reference& r = bundle.references.emplace_back();
-    r.kind = model::ReferenceKind::kSkeleton;
-    r.name = *mesh.asset.skeleton;
-    r.mesh = 0;
-    r.part = "skeleton";
-    if (std::optional<Found> found = resolver.Find(r.name)) {
-      r.path = std::move(found->path);
-      r.resolution = found->resolution;
-    }
-  }
+  RETURN_IF_ERROR(AddSkeleton(request, resolver, bundle, diag));
   return bundle;
 }
 
 Status Save(const model::Asset& asset, const SaveRequest& request, Diagnostics& diag) {
   const formats::Format* format = formats::FindFormatByPath(request.path);
+  if (format != nullptr && format->is_skeleton())
+    return {ErrorCode::kUnsupported,
+            "cannot write a mesh as '" + request.path + "': that is a skeleton format"};
   if (format == nullptr || format->write == nullptr)
     return {ErrorCode::kUnsupported,
             "cannot write '" + request.path + "': unknown output extension"};
   ASSIGN_OR_RETURN(std::vector<std::uint8_t> bytes, format->write(asset, request.options, diag));
+  return WriteOutput(request.path, bytes, request.strict, diag);
+}
+
+Status Save(const model::Skeleton& skeleton, const SaveRequest& request, Diagnostics& diag) {
+  const formats::Format* format = formats::FindFormatByPath(request.path);
+  if (format == nullptr || !format->is_skeleton())
+    return {ErrorCode::kUnsupported,
+            "cannot write a skeleton as '" + request.path + "': use .skeleton or .skeleton.xml"};
+  ASSIGN_OR_RETURN(std::vector<std::uint8_t> bytes,
+                   format->write_skeleton(skeleton, request.options, diag));
   return WriteOutput(request.path, bytes, request.strict, diag);
 }
 

@@ -23,13 +23,27 @@ struct LoadRequest {
   // Where referenced files are looked for after the mesh's own folder (as Ogre finds a
   // skeleton by name among its resource locations).
   std::vector<std::filesystem::path> search_folders;
+  // A skeleton file (.skeleton, .skeleton.xml) is a valid input of the job (info, convert,
+  // diff); otherwise it is refused (kInvalidInput) as "not a mesh".
+  bool accept_skeleton = false;
+  // Read the skeleton the mesh links (when it resolves) into the bundle. A skeleton that
+  // cannot be read is then a note and a Reference::load_error, not a failure of the job.
+  bool read_skeleton = false;
+  // The mesh's skeleton is this file instead of the one its link names (--skeleton); read
+  // when read_skeleton, and then a failure to read it is the job's error.
+  std::string skeleton_path;
 };
 
-// Reads the mesh of `request.path` into a one-mesh bundle and resolves the files its parts
-// name, without reading them: today the skeleton link (Asset::skeleton), looked for in the
-// mesh's folder first (pipeline::Resolver). A name that resolves to no file is a reference
-// without a path, not an error. Errors name the file: "PATH, offset 0x..: ...".
+// Reads the file of `request.path`: a mesh into a one-mesh bundle, or (accept_skeleton) a
+// skeleton into a one-skeleton bundle. For a mesh it resolves the files its parts name: today
+// the skeleton link (Asset::skeleton), looked for in the mesh's folder first
+// (pipeline::Resolver), and reads it when asked. A name that resolves to no file is a
+// reference without a path, not an error. Errors name the file: "PATH, offset 0x..: ...".
 Result<model::Bundle> Load(const LoadRequest& request, Diagnostics& diag);
+
+// Reads one skeleton file (the format from its extension, confirmed by its content).
+Result<model::BundleSkeleton> LoadSkeleton(const std::string& path,
+                                           const formats::ReadOptions& options, Diagnostics& diag);
 
 struct SaveRequest {
   std::string path;  // the format from its extension
@@ -40,8 +54,10 @@ struct SaveRequest {
 };
 
 // Serialises `asset` in the format of `request.path` and writes it (WriteOutput). An unknown
-// extension is kUnsupported.
+// extension, or one of a skeleton format, is kUnsupported.
 Status Save(const model::Asset& asset, const SaveRequest& request, Diagnostics& diag);
+// The same for a skeleton (.skeleton, .skeleton.xml).
+Status Save(const model::Skeleton& skeleton, const SaveRequest& request, Diagnostics& diag);
 
 // The one place of the strict rule: writes `bytes` to `path` atomically (WriteFileAtomic),
 // unless `strict` and `diag` holds a loss (kStrict, nothing written).

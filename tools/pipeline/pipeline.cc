@@ -64,18 +64,87 @@ std::string Declaration(const model::VertexData& vd) {
   return s;
 }
 
+std::optional<SkeletonLink> LinkOf(const model::Bundle& bundle) {
+  const model::Reference* r = bundle.Find(model::ReferenceKind::kSkeleton);
+  if (r == nullptr || bundle.meshes.empty()) return std::nullopt;
+  SkeletonLink link;
+  link.name = r->name;
+  link.found = r->path.has_value();
+  if (r->path) link.path = *r->path;
+  link.resolution = r->resolution;
+  link.from_caller = r->from_caller;
+  link.error = r->load_error;
+  if (r->loaded) {
+    const model::Skeleton& skeleton = bundle.skeletons[*r->loaded].skeleton;
+    link.read = true;
+    link.bones = skeleton.bones.size();
+    link.check = model::CheckBoneLink(bundle.meshes[r->mesh].asset, skeleton);
+  }
+  return link;
+}
+
+std::string Describe(const SkeletonLink& link) {
+  const std::string file = link.path.filename().string();
+  std::string s = link.from_caller ? "skeleton '" + link.path.string() + "' (given)"
+                                   : "skeleton '" + link.name + "'";
+  if (!link.found) return s + " not found next to the mesh: the mesh will not be animated";
+  if (!link.from_caller) {
+    s += " found";
+    if (link.resolution.letter_case) s += " by letter case";
+    if (link.resolution.backslashes) s += " with '\\' read as '/'";
+    if (link.resolution.base_name) s += " by its base name";
+    s += " (" + link.path.string() + ")";
+  }
+  if (!link.read) return s + ", but it cannot be read: " + link.error;
+  s += ", " + std::to_string(link.bones) + " bones; ";
+  const model::BoneLinkCheck& c = link.check;
+  if (c.unknown_assignments == 0) {
+    s += c.assignments == 0 ? "the mesh has no bone assignments"
+                            : "every bone assignment names one of its bones";
+  } else {
+    s += std::to_string(c.unknown_assignments) + " of " + std::to_string(c.assignments) +
+         " bone assignments name bones it does not have (handles";
+    for (std::size_t i = 0; i < c.unknown_bones.size() && i < 8; ++i)
+      s += " " + std::to_string(c.unknown_bones[i]);
+    s += c.unknown_bones.size() > 8 ? " ...)" : ")";
+  }
+  if (c.assignments_past_vertices > 0)
+    s += "; " + std::to_string(c.assignments_past_vertices) +
+         " assignments name vertices past their geometry";
+  if (c.vertices_over_four > 0)
+    s += "; " + std::to_string(c.vertices_over_four) +
+         " vertices have more than 4 (Ogre keeps the 4 largest)";
+  return s;
+}
+
 InfoResult Info(const InfoRequest& request) {
   InfoResult r;
-  Result<model::Bundle> bundle = Load(request.input, r.outcome.diagnostics);
-  if (r.outcome.Check(bundle.status(), Step::kLoad)) r.bundle = std::move(bundle).value();
+  LoadRequest input = request.input;
+  input.accept_skeleton = true;
+  input.read_skeleton = true;
+  Result<model::Bundle> bundle = Load(input, r.outcome.diagnostics);
+  if (!r.outcome.Check(bundle.status(), Step::kLoad)) return r;
+  r.bundle = std::move(bundle).value();
+  r.link = LinkOf(r.bundle);
+  if (r.bundle.meshes.empty())
+    for (model::SkeletonFinding& f : model::CheckSkeleton(r.bundle.skeletons[0].skeleton))
+      if (f.severity != model::Severity::kError) r.findings.push_back(std::move(f));
   return r;
 }
 
 ConvertResult Convert(const ConvertRequest& request) {
   ConvertResult r;
   Diagnostics& diag = r.outcome.diagnostics;
-  Result<model::Bundle> bundle = Load(request.input, diag);
+  LoadRequest input = request.input;
+  input.accept_skeleton = true;
+  input.read_skeleton = true;
+  Result<model::Bundle> bundle = Load(input, diag);
   if (!r.outcome.Check(bundle.status(), Step::kLoad)) return r;
+  if (bundle->meshes.empty()) {
+    r.outcome.Check(Save(bundle->skeletons[0].skeleton, request.output, diag), Step::kSave);
+    return r;
+  }
+  if (std::optional<SkeletonLink> link = LinkOf(*bundle)) diag.Note("skeleton", Describe(*link));
   r.outcome.Check(Save(bundle->meshes[0].asset, request.output, diag), Step::kSave);
   return r;
 }
@@ -110,10 +179,28 @@ OptimizeResult Optimize(const OptimizeRequest& request) {
 DiffResult Diff(const DiffRequest& request) {
   DiffResult r;
   Diagnostics& diag = r.outcome.diagnostics;
-  Result<model::Bundle> a = Load(request.a, diag);
+  LoadRequest in_a = request.a, in_b = request.b;
+  in_a.accept_skeleton = in_b.accept_skeleton = true;
+  Result<model::Bundle> a = Load(in_a, diag);
   if (!r.outcome.Check(a.status(), Step::kLoad)) return r;
-  Result<model::Bundle> b = Load(request.b, diag);
+  Result<model::Bundle> b = Load(in_b, diag);
   if (!r.outcome.Check(b.status(), Step::kLoad)) return r;
+  if (a->meshes.empty() != b->meshes.empty()) {
+    r.outcome.Check(InvalidInput("'" + request.a.path + "' and '" + request.b.path +
+                                 "' are not both meshes or both skeletons"),
+                    Step::kLoad);
+    return r;
+  }
+  if (a->meshes.empty()) {
+    r.skeletons = true;
+    r.skeleton_report = diff::DiffSkeletons(a->skeletons[0].skeleton, b->skeletons[0].skeleton,
+                                            request.skeleton_options);
+    r.compared = true;
+    if (!request.image_path.empty())
+      r.outcome.Check(Status(ErrorCode::kUnsupported, "--image draws meshes, not skeletons"),
+                      Step::kSave);
+    return r;
+  }
   const model::Asset& asset_a = a->meshes[0].asset;
   const model::Asset& asset_b = b->meshes[0].asset;
   r.report = diff::Diff(asset_a, asset_b, request.options);

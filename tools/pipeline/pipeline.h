@@ -9,7 +9,9 @@
 #include "src/base/diagnostics.h"
 #include "src/base/status.h"
 #include "src/diff/diff.h"
+#include "src/diff/skeleton_diff.h"
 #include "src/merge/merge.h"
+#include "src/model/bone_link.h"
 #include "src/model/bundle.h"
 #include "src/records/triangle_records.h"
 #include "tools/pipeline/io.h"
@@ -31,13 +33,37 @@ struct Outcome {
   bool Check(Status s, Step at);
 };
 
-// `meshpress info`: what a mesh file holds.
+// How the skeleton link of a mesh resolved, and how its bone assignments fit the skeleton.
+struct SkeletonLink {
+  std::string name;    // as the mesh names it ("" when only the caller named a file)
+  bool found = false;  // a file: resolved, or given by the caller
+  std::filesystem::path path;
+  model::Resolution resolution;
+  bool from_caller = false;
+  bool read = false;  // the file was read (else `error`, when found)
+  std::string error;
+  std::size_t bones = 0;
+  model::BoneLinkCheck check;  // when read
+  bool ok() const { return read && check.ok(); }
+};
+// The link of mesh 0 of `bundle`, or none when it links no skeleton.
+std::optional<SkeletonLink> LinkOf(const model::Bundle& bundle);
+// One sentence for people: "skeleton 'robot.skeleton' found next to the mesh (18 bones);
+// every bone assignment names one of its bones".
+std::string Describe(const SkeletonLink& link);
+
+// `meshpress info`: what a mesh or skeleton file holds. A mesh's linked skeleton is read and
+// checked (`link`).
 struct InfoRequest {
   LoadRequest input;
 };
 struct InfoResult {
   Outcome outcome;
   model::Bundle bundle;
+  std::optional<SkeletonLink> link;
+  // For a skeleton file: every finding of model::CheckSkeleton that is not an error (what
+  // Ogre accepts and glTF will not: unsorted keyframes...).
+  std::vector<model::SkeletonFinding> findings;
 };
 InfoResult Info(const InfoRequest& request);
 
@@ -50,7 +76,8 @@ PresentParts Present(const model::Asset& asset);
 // A vertex declaration as `info` writes it: "position:float3 normal:float3 texcoord0:float2".
 std::string Declaration(const model::VertexData& geometry);
 
-// `meshpress convert`: format, version and byte-order conversion without loss.
+// `meshpress convert`: format, version and byte-order conversion without loss, of a mesh or
+// a skeleton. For a mesh, its skeleton link is reported as a note (Describe).
 struct ConvertRequest {
   LoadRequest input;
   SaveRequest output;
@@ -85,16 +112,21 @@ struct OptimizeResult {
 };
 OptimizeResult Optimize(const OptimizeRequest& request);
 
-// `meshpress diff`: structural and geometric comparison, and optionally a picture of it.
+// `meshpress diff`: structural and geometric comparison, and optionally a picture of it; of
+// two meshes or of two skeletons (their poses, Ogre's way: diff::DiffSkeletons).
 struct DiffRequest {
   LoadRequest a, b;
   diff::DiffOptions options;
+  diff::SkeletonDiffOptions skeleton_options;
   std::string image_path;  // a before/after/heat-map PNG is written here; empty: not
 };
 struct DiffResult {
   Outcome outcome;
-  bool compared = false;  // both loaded, `report` filled (even when the image then failed)
+  bool compared = false;   // both loaded, `report` filled (even when the image then failed)
+  bool skeletons = false;  // A and B are skeletons: `skeleton_report` is filled, not `report`
   diff::DiffReport report;
+  diff::SkeletonDiffReport skeleton_report;
+  bool equivalent() const { return skeletons ? skeleton_report.equivalent : report.equivalent; }
 };
 DiffResult Diff(const DiffRequest& request);
 

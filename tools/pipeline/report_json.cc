@@ -170,7 +170,8 @@ std::string DiffJson(const std::string& a, const std::string& b, const diff::Dif
   return j.str();
 }
 
-std::string InfoJson(const std::string& path, const model::Asset& a) {
+std::string InfoJson(const std::string& path, const model::Asset& a,
+                     const std::optional<SkeletonLink>& link) {
   model::AssetStats stats = model::ComputeStats(a);
   PresentParts p = Present(a);
   JsonWriter j;
@@ -217,9 +218,143 @@ std::string InfoJson(const std::string& path, const model::Asset& a) {
   j.EndObject();
   if (a.lod) j.UInt("lod_levels", a.lod->num_levels);
   if (a.skeleton) j.String("skeleton", *a.skeleton);
+  if (link) {
+    j.BeginObject("skeleton_link");
+    j.String("name", link->name);
+    j.Bool("found", link->found);
+    if (link->found) j.String("path", link->path.string());
+    j.Bool("given", link->from_caller);
+    j.Bool("letter_case", link->resolution.letter_case);
+    j.Bool("backslashes", link->resolution.backslashes);
+    j.Bool("base_name", link->resolution.base_name);
+    j.Bool("read", link->read);
+    if (!link->error.empty()) j.String("error", link->error);
+    if (link->read) {
+      const model::BoneLinkCheck& c = link->check;
+      j.UInt("bones", link->bones);
+      j.UInt("assignments", c.assignments);
+      j.Bool("assignments_name_bones", c.unknown_assignments == 0);
+      j.UInt("unknown_assignments", c.unknown_assignments);
+      j.BeginArray("unknown_bones");
+      for (std::uint16_t h : c.unknown_bones) j.UInt("", h);
+      j.EndArray();
+      j.UInt("assignments_past_vertices", c.assignments_past_vertices);
+      j.UInt("max_assignments_per_vertex", c.max_per_vertex);
+      j.UInt("vertices_over_4", c.vertices_over_four);
+      j.UInt("vertices_unassigned", c.vertices_unassigned);
+    }
+    j.EndObject();
+  }
   if (a.poses) j.UInt("poses", a.poses->size());
   if (a.animations) j.UInt("animations", a.animations->size());
   j.UInt("unknown_chunks", a.opaque_chunks.size());
+  j.EndObject();
+  return j.str();
+}
+
+std::string SkeletonInfoJson(const std::string& path, const model::Skeleton& s,
+                             const std::vector<model::SkeletonFinding>& findings) {
+  JsonWriter j;
+  j.BeginObject();
+  j.String("file", path);
+  j.String("format", s.source.format);
+  j.String("version", s.source.version);
+  j.String("endian", s.source.byte_order == ByteOrder::kBig ? "big" : "little");
+  j.UInt("bones", s.bones.size());
+  j.BeginArray("roots");
+  for (std::uint16_t h : model::RootBones(s))
+    j.String("", model::OgreName(s.bones[static_cast<std::size_t>(s.BoneIndex(h))].name));
+  j.EndArray();
+  // Ogre's default is average when the chunk is absent; `blend_mode_chunk` says whether it was.
+  const std::uint16_t blend = s.blend_mode.value_or(0);
+  j.String("blend_mode", blend == 0 ? "average" : blend == 1 ? "cumulative" : "other");
+  j.Bool("blend_mode_chunk", s.blend_mode.has_value());
+  if (s.blend_mode) j.UInt("blend_mode_value", *s.blend_mode);
+  const model::SkeletonStats stats = model::ComputeStats(s);
+  j.UInt("bone_scales", stats.bone_scales);
+  j.BeginArray("animations");
+  for (const model::SkeletonAnimation& a : s.animations) {
+    std::size_t keyframes = 0, scales = 0;
+    for (const model::BoneTrack& t : a.tracks) {
+      keyframes += t.keyframes.size();
+      for (const model::BoneKeyframe& k : t.keyframes) scales += k.scale.has_value();
+    }
+    j.BeginObject();
+    j.String("name", model::OgreName(a.name));
+    j.Double("length", a.length);
+    j.UInt("tracks", a.tracks.size());
+    j.UInt("keyframes", keyframes);
+    j.UInt("keyframe_scales", scales);
+    if (a.base_info) {
+      j.BeginObject("base");
+      j.String("animation", model::OgreName(a.base_info->animation));
+      j.Double("time", a.base_info->time);
+      j.EndObject();
+    }
+    j.EndObject();
+  }
+  j.EndArray();
+  j.UInt("tracks", stats.tracks);
+  j.UInt("keyframes", stats.keyframes);
+  j.BeginArray("links");
+  for (const model::AnimationLink& l : s.links) {
+    j.BeginObject();
+    j.String("skeleton", model::OgreName(l.skeleton));
+    j.Double("scale", l.scale);
+    j.EndObject();
+  }
+  j.EndArray();
+  j.UInt("unknown_chunks", s.opaque_chunks.size());
+  j.BeginArray("findings");
+  for (const model::SkeletonFinding& f : findings) {
+    j.BeginObject();
+    j.String("severity", f.severity == model::Severity::kWarning ? "warning" : "note");
+    j.String("part", f.part);
+    j.String("message", f.message);
+    j.EndObject();
+  }
+  j.EndArray();
+  j.EndObject();
+  return j.str();
+}
+
+namespace {
+
+void JsonDeviation(JsonWriter& j, const char* key, const diff::BoneDeviation& d) {
+  j.BeginObject(key);
+  j.Double("value", d.value);
+  j.String("bone", d.bone);
+  j.Bool("binding", d.binding);
+  j.String("animation", d.animation);
+  j.Double("time", d.time);
+  j.EndObject();
+}
+
+}  // namespace
+
+std::string SkeletonDiffJson(const std::string& a, const std::string& b,
+                             const diff::SkeletonDiffReport& r) {
+  JsonWriter j;
+  j.BeginObject();
+  j.String("a", a);
+  j.String("b", b);
+  j.Bool("equivalent", r.equivalent);
+  j.Double("tolerance", r.tolerance);
+  j.Double("orientation_tolerance", r.orientation_tolerance);
+  j.Double("scale_tolerance", r.scale_tolerance);
+  j.Double("extent", r.extent);
+  j.UInt("samples", r.samples);
+  JsonDeviation(j, "position", r.position);
+  JsonDeviation(j, "orientation", r.orientation);
+  JsonDeviation(j, "scale", r.scale);
+  j.BeginArray("structure");
+  for (const diff::StructuralChange& c : r.structure) {
+    j.BeginObject();
+    j.String("change", c.what);
+    j.Bool("significant", c.significant);
+    j.EndObject();
+  }
+  j.EndArray();
   j.EndObject();
   return j.str();
 }

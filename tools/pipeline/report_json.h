@@ -2,12 +2,17 @@
 // Every JSON document meshpress writes (reports and --json output), built in one place.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "src/diff/diff.h"
+#include "src/diff/skeleton_diff.h"
 #include "src/merge/merge.h"
 #include "src/model/asset.h"
+#include "src/model/skeleton.h"
 #include "src/records/triangle_records.h"
+#include "tools/pipeline/pipeline.h"
 #include "tools/pipeline/publish.h"
 
 namespace meshpress::pipeline {
@@ -18,8 +23,15 @@ std::string OptimizeReportJson(const merge::MergeReport& report);
 std::string PublishReportJson(const PublishReport& report);
 // `diff --json`: the comparison of the files `a` and `b`.
 std::string DiffJson(const std::string& a, const std::string& b, const diff::DiffReport& report);
-// `info --json`: what the file `path` holds.
-std::string InfoJson(const std::string& path, const model::Asset& asset);
+// `info --json`: what the mesh file `path` holds, and how its skeleton link resolved.
+std::string InfoJson(const std::string& path, const model::Asset& asset,
+                     const std::optional<SkeletonLink>& link = std::nullopt);
+// `info --json` of a skeleton file; `findings` are CheckSkeleton's non-errors.
+std::string SkeletonInfoJson(const std::string& path, const model::Skeleton& skeleton,
+                             const std::vector<model::SkeletonFinding>& findings);
+// `diff --json` of two skeletons.
+std::string SkeletonDiffJson(const std::string& a, const std::string& b,
+                             const diff::SkeletonDiffReport& report);
 // `records --json`: every region's records and boundary loops.
 std::string RecordsJson(const std::string& path, const model::Asset& asset,
                         const records::AssetRecords& records);
