@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The .skeleton.xml writer: streams text, Ogre's dialect plus the extension attributes of
 // SKELETON.md, so that OgreXMLConverter reads it and our reader gets the Skeleton back exactly.
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -20,11 +22,22 @@ class SkeletonXmlWriter {
 
  private:
   // --- text ---
-  void Put(std::string_view s) { out_.insert(out_.end(), s.begin(), s.end()); }
-  void Put(char c) { out_.push_back(static_cast<std::uint8_t>(c)); }
+  // The text goes into out_[0, used_): out_ is grown ahead (geometrically, from an estimate)
+  // and cut to used_ at the end, so that each piece is one memcpy.
+  std::uint8_t* Room(std::size_t n) {
+    if (used_ + n > out_.size()) out_.resize(std::max(2 * out_.size(), used_ + n));
+    std::uint8_t* at = out_.data() + used_;
+    used_ += n;
+    return at;
+  }
+  void Put(std::string_view s) {
+    if (!s.empty()) std::memcpy(Room(s.size()), s.data(), s.size());
+  }
+  void Put(char c) { *Room(1) = static_cast<std::uint8_t>(c); }
+  void Tabs() { std::memset(Room(depth_), '\t', depth_); }
   void Open(const char* name) {
     Put('\n');
-    out_.insert(out_.end(), depth_, static_cast<std::uint8_t>('\t'));
+    Tabs();
     Put('<');
     Put(name);
   }
@@ -36,7 +49,7 @@ class SkeletonXmlWriter {
   void Close(const char* name) {
     --depth_;
     Put('\n');
-    out_.insert(out_.end(), depth_, static_cast<std::uint8_t>('\t'));
+    Tabs();
     Put("</");
     Put(name);
     Put('>');
@@ -103,6 +116,7 @@ class SkeletonXmlWriter {
   const model::Skeleton& s_;
   Diagnostics& diag_;
   std::vector<std::uint8_t> out_;
+  std::size_t used_ = 0;
   std::size_t depth_ = 0;
   std::vector<std::string> printed_;  // bone names as printed, by bone index
 };
@@ -321,7 +335,8 @@ Result<std::vector<std::uint8_t>> SkeletonXmlWriter::Run() {
   std::size_t keyframes = 0;
   for (const model::SkeletonAnimation& a : s_.animations)
     for (const model::BoneTrack& t : a.tracks) keyframes += t.keyframes.size();
-  out_.reserve(4096 + 400 * s_.bones.size() + 360 * keyframes);
+  // About what the corpus takes (Sinbad: 260 bytes per keyframe); more grows the buffer.
+  out_.resize(4096 + 400 * s_.bones.size() + 270 * keyframes);
 
   Put("<?xml version=\"1.0\"?>\n<skeleton");
   Attr("blendmode", BlendModeWord(s_.blend_mode));
@@ -347,6 +362,7 @@ Result<std::vector<std::uint8_t>> SkeletonXmlWriter::Run() {
   OpaqueChunks();
   Close("skeleton");
   Put('\n');
+  out_.resize(used_);
   return std::move(out_);
 }
 

@@ -73,8 +73,10 @@ std::size_t FormatFloat(char* buf, float v) {
   // The shortest text is exact through a float parse; Ogre parses as double and rounds that
   // to float, which differs for 0x15ae43fd and 0x95ae43fd (ogre-skeleton-format.md 4.6). Nine
   // significant digits are within 0.1 ulp of the float, so both parses give it back.
+  // Integers below 2^24 print as their exact digits, which every parse gives back: not checked.
   char* end = std::to_chars(buf, buf + 32, v).ptr;
-  if (std::bit_cast<std::uint32_t>(OgreParsedFloat(buf, end)) == std::bit_cast<std::uint32_t>(v))
+  if ((std::fabs(v) < 16777216.0f && v == std::trunc(v)) ||
+      std::bit_cast<std::uint32_t>(OgreParsedFloat(buf, end)) == std::bit_cast<std::uint32_t>(v))
     return static_cast<std::size_t>(end - buf);
   return static_cast<std::size_t>(
       std::to_chars(buf, buf + 32, v, std::chars_format::general, 9).ptr - buf);
