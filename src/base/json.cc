@@ -123,6 +123,18 @@ JsonWriter& JsonWriter::Double(std::string_view key, double value) {
   return *this;
 }
 
+JsonWriter& JsonWriter::Float(std::string_view key, float value) {
+  Key(key);
+  if (!std::isfinite(value)) {
+    out_ += "null";
+    return *this;
+  }
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, value);
+  out_.append(buf, r.ptr);
+  return *this;
+}
+
 JsonWriter& JsonWriter::Bool(std::string_view key, bool value) {
   Key(key);
   out_ += value ? "true" : "false";

@@ -22,6 +22,9 @@ class JsonWriter {
   JsonWriter& UInt(std::string_view key, std::uint64_t value);
   // Shortest round-trip form; non-finite values are written as null.
   JsonWriter& Double(std::string_view key, double value);
+  // A float read from a file: its shortest round-trip form as a float (1.1666666, not the
+  // double digits of the same value); non-finite values are written as null.
+  JsonWriter& Float(std::string_view key, float value);
   JsonWriter& Bool(std::string_view key, bool value);
   JsonWriter& Null(std::string_view key);
   // Array elements: call with an empty key.

@@ -281,14 +281,14 @@ std::string SkeletonInfoJson(const std::string& path, const model::Skeleton& s,
     }
     j.BeginObject();
     j.String("name", model::OgreName(a.name));
-    j.Double("length", a.length);
+    j.Float("length", a.length);
     j.UInt("tracks", a.tracks.size());
     j.UInt("keyframes", keyframes);
     j.UInt("keyframe_scales", scales);
     if (a.base_info) {
       j.BeginObject("base");
       j.String("animation", model::OgreName(a.base_info->animation));
-      j.Double("time", a.base_info->time);
+      j.Float("time", a.base_info->time);
       j.EndObject();
     }
     j.EndObject();
@@ -300,7 +300,7 @@ std::string SkeletonInfoJson(const std::string& path, const model::Skeleton& s,
   for (const model::AnimationLink& l : s.links) {
     j.BeginObject();
     j.String("skeleton", model::OgreName(l.skeleton));
-    j.Double("scale", l.scale);
+    j.Float("scale", l.scale);
     j.EndObject();
   }
   j.EndArray();
