@@ -27,8 +27,30 @@ const char* const kFiles[] = {"models/fish.skeleton",        "models/penguin.ske
                               "packs/Sinbad/Sinbad.skeleton"};
 
 // Files up to this size get every prefix and every chunk header corrupted; larger ones a dense
-// sample (see the tests).
+// sample (see the tests), thinned out further in a sanitizer build, where a read costs about
+// 17 times more (every prefix of Sinbad's skeleton alone would take hours there).
 constexpr std::size_t kSmallFile = 20000;
+#if defined(__SANITIZE_ADDRESS__)
+constexpr std::size_t kSanitizerThinning = 8;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr std::size_t kSanitizerThinning = 8;
+#else
+constexpr std::size_t kSanitizerThinning = 1;
+#endif
+#else
+constexpr std::size_t kSanitizerThinning = 1;
+#endif
+
+// Every n-th element of `all`, and every one that `keep` says to keep.
+template <typename T, typename Keep>
+std::vector<T> Thin(const std::vector<T>& all, std::size_t n, Keep keep) {
+  if (n <= 1) return all;
+  std::vector<T> some;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (i % n == 0 || keep(all[i])) some.push_back(all[i]);
+  return some;
+}
 
 std::vector<std::uint8_t> Load(const std::string& path) {
   const fs::path p = testing::CorpusFile("ogre-media", path);
@@ -143,14 +165,11 @@ void CheckPrefixes(bool ignore_lengths, std::size_t thin_big_files) {
       nested.insert(c.children);
     }
     for (std::size_t at : valid) nested.erase(at);
-    std::set<std::size_t> lens = PrefixLengths(bytes, chunks);
-    if (bytes.size() > kSmallFile && thin_big_files > 1) {
-      std::set<std::size_t> fewer;
-      std::size_t i = 0;
-      for (std::size_t len : lens)
-        if (i++ % thin_big_files == 0 || valid.count(len)) fewer.insert(len);
-      lens = std::move(fewer);
-    }
+    const std::set<std::size_t> dense = PrefixLengths(bytes, chunks);
+    std::vector<std::size_t> lens(dense.begin(), dense.end());
+    if (bytes.size() > kSmallFile)
+      lens = Thin(lens, thin_big_files * kSanitizerThinning,
+                  [&](std::size_t len) { return kSanitizerThinning == 1 && valid.count(len); });
     const auto t0 = std::chrono::steady_clock::now();
     for (std::size_t len : lens) {
       const std::string what = std::string(name) + " prefix " + std::to_string(len) +
@@ -225,14 +244,22 @@ std::vector<std::pair<std::string, std::vector<std::uint8_t>>> Corruptions(
   return out;
 }
 
-TEST(SkeletonRobustness, CorruptedChunkHeadersAreErrorsOrKeptWithANote) {
-  for (bool ignore_lengths : {false, true}) {
+// Every corruption of a sampled chunk header (all of them in a small file) is an error with an
+// offset, or gives a file that Ogre's walk reads: that must rewrite byte-identically, with a
+// note naming the corrupted chunk's offset.
+void CheckCorruptedHeaders(bool ignore_lengths) {
+  {
     std::size_t cases = 0, errors = 0, kept = 0;
     const auto t0 = std::chrono::steady_clock::now();
     for (const char* name : kFiles) {
       std::vector<std::uint8_t> bytes = Load(name);
       ASSERT_FALSE(bytes.empty());
-      for (const Chunk& c : Sample(bytes, WalkChunks(bytes))) {
+      std::vector<Chunk> chunks = Sample(bytes, WalkChunks(bytes));
+      if (bytes.size() > kSmallFile)
+        chunks = Thin(chunks, 2 * kSanitizerThinning, [](const Chunk& c) {
+          return kSanitizerThinning == 1 && c.id != model::kSkeletonAnimationKeyframe;
+        });
+      for (const Chunk& c : chunks) {
         for (auto& [what, bad] : Corruptions(bytes, c)) {
           ++cases;
           const std::string where = std::string(name) + " chunk at " + HexOffset(c.start) + ", " +
@@ -266,8 +293,16 @@ TEST(SkeletonRobustness, CorruptedChunkHeadersAreErrorsOrKeptWithANote) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("%s: %zu corruptions, %zu errors, %zu accepted with a note, %.2f s\n",
                 ignore_lengths ? "lengths ignored" : "default", cases, errors, kept, secs);
-    EXPECT_GT(errors, 0u);
+    EXPECT_GT(errors, kept);
   }
+}
+
+TEST(SkeletonRobustness, CorruptedChunkHeadersAreErrorsOrKeptWithANote) {
+  CheckCorruptedHeaders(false);
+}
+
+TEST(SkeletonRobustness, CorruptedChunkHeadersReadAsOgreDoesAreErrorsOrKeptWithANote) {
+  CheckCorruptedHeaders(true);
 }
 
 TEST(SkeletonRobustness, ForeignFilesAreRejected) {

@@ -21,6 +21,12 @@ inline constexpr std::uint32_t kBlendModeLength = 8;
 // the string with one trailing 0x0D, which Ogre drops; nullptr for any other.
 const char* FindVersionByHeader(std::string_view raw);
 
+// Compares version strings by content (never by address: a string literal may have several
+// addresses, e.g. in a sanitizer build); false when `a` is nullptr.
+inline bool SameVersion(const char* a, const char* b) {
+  return a != nullptr && std::string_view(a) == b;
+}
+
 // The ids Ogre's top-level loop processes (1.5): 0x1010 0x2000 0x3000 0x4000 0x5000.
 bool IsTopLevelId(std::uint16_t id);
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The .skeleton reader: Ogre's walk (ogre-skeleton-format.md 1.5), with its errors made clear.
+#include <algorithm>
 #include <string>
 #include <unordered_set>
 #include <utility>
@@ -357,6 +358,10 @@ Status Reader::ReadTrack(const ChunkHeader& h, model::SkeletonAnimation& anim, s
   places_.tracks[a].push_back(h.start);
   RETURN_IF_ERROR(U16(track.bone, "track bone handle"));
   if (!seen_handles_.contains(track.bone)) late_tracks_.emplace_back(a, t);
+  // Room for the keyframes the length announces, bounded by the bytes left.
+  const std::size_t room = std::min<std::size_t>(h.length, in_.remaining()) / kKeyframeLength;
+  track.keyframes.reserve(room);
+  key_places.reserve(room);
   ChunkHeader c;
   while (PeekHeader(c) && c.id == model::kSkeletonAnimationKeyframe) {
     RETURN_IF_ERROR(Open(c, track.keyframes.size()));

@@ -215,9 +215,11 @@ Result<std::vector<std::uint8_t>> Writer::Run(const std::string& header, const c
   // what the skeleton has; v1.10 from another version drops them; v1.80 from v1.10 adds the
   // default blend mode (0, average), as Ogre would.
   const char* source = FindVersionByHeader(s_.source.version);
-  const bool drop = version == model::kSkeletonVersion110 && source != version;
-  const bool write_blend = !drop && (s_.blend_mode || (version == model::kSkeletonVersion180 &&
-                                                       source == model::kSkeletonVersion110));
+  const bool drop = SameVersion(version, model::kSkeletonVersion110) &&
+                    !SameVersion(source, model::kSkeletonVersion110);
+  const bool write_blend =
+      !drop && (s_.blend_mode || (SameVersion(version, model::kSkeletonVersion180) &&
+                                  SameVersion(source, model::kSkeletonVersion110)));
   std::vector<std::uint16_t> order = TopLevelOrder(s_, version, write_blend);
   RETURN_IF_ERROR(Validate(order));
 
