@@ -12,6 +12,7 @@ meshpress_layer(formats FOLDERS formats DEPENDS model base
     ogre_xml/text.cc
     ogre_xml/writer.cc
     ogre_xml/skeleton_reader.cc
+    ogre_xml/skeleton_scan.cc
     ogre_xml/skeleton_writer.cc
     ogre_xml/skeleton_dialect.cc
     ogre_skeleton/internal.cc

@@ -56,8 +56,28 @@ std::vector<std::uint8_t> WriteXml(const model::Skeleton& s) {
   return r.ok() ? std::move(r).value() : std::vector<std::uint8_t>{};
 }
 
+// Every reading here is also checked against the tinyxml2-only path (skeleton_scan.h): the
+// same skeleton, diagnostics and error.
+Result<model::Skeleton> ReadChecked(const std::vector<std::uint8_t>& xml, Diagnostics& diag) {
+  Diagnostics fast_diag, slow_diag;
+  ox::SkeletonXmlReadOptions slow;
+  slow.fast_path = false;
+  Result<model::Skeleton> fast = ox::ReadSkeleton(xml, fast_diag);
+  const Result<model::Skeleton> tiny = ox::ReadSkeleton(xml, slow_diag, slow);
+  EXPECT_EQ(fast.ok(), tiny.ok());
+  if (fast.ok() && tiny.ok()) {
+    EXPECT_TRUE(*fast == *tiny) << "the fast path reads otherwise";
+  } else if (!fast.ok() && !tiny.ok()) {
+    EXPECT_EQ(fast.status().ToString(), tiny.status().ToString());
+  }
+  EXPECT_TRUE(fast_diag.warnings() == slow_diag.warnings());
+  for (const Warning& w : fast_diag.warnings())
+    w.loss ? diag.Warn(w.part, w.message) : diag.Note(w.part, w.message);
+  return fast;
+}
+
 Result<model::Skeleton> ReadXml(std::string_view xml, Diagnostics& diag) {
-  return ox::ReadSkeleton(Bytes(xml), diag);
+  return ReadChecked(Bytes(xml), diag);
 }
 
 model::Skeleton ReadXmlOrDie(std::string_view xml, Diagnostics& diag) {
@@ -349,7 +369,7 @@ TEST(SkeletonXmlRoundTrip, EveryPrefixOfADocumentIsRejected) {
   Diagnostics diag;
   for (std::size_t len = 0; len + 1 < xml.size(); ++len) {
     std::vector<std::uint8_t> prefix(xml.begin(), xml.begin() + static_cast<long>(len));
-    Result<model::Skeleton> r = ox::ReadSkeleton(prefix, diag);
+    Result<model::Skeleton> r = ReadChecked(prefix, diag);
     ASSERT_FALSE(r.ok()) << "prefix " << len << " accepted";
     EXPECT_EQ(r.status().code(), ErrorCode::kInvalidInput);
     EXPECT_EQ(r.status().location().rfind("line ", 0), 0u) << r.status().ToString();
@@ -744,7 +764,7 @@ TEST_P(SkeletonXmlCorpus, BinaryToXmlToBinaryIsByteIdentical) {
   const model::Skeleton s = ReadBinary(original);
   const std::vector<std::uint8_t> xml = WriteXml(s);
   Diagnostics diag;
-  Result<model::Skeleton> back = ox::ReadSkeleton(xml, diag);
+  Result<model::Skeleton> back = ReadChecked(xml, diag);
   ASSERT_TRUE(back.ok()) << back.status().ToString();
   EXPECT_FALSE(diag.HasLoss()) << Warnings(diag);
   EXPECT_EQ(FirstDifference(WithFormat(*back, s.source.format), s), "");
@@ -901,8 +921,7 @@ TEST_P(SkeletonXmlCorpus, WeReadOgresXmlAsOgreReadsIt) {
   ASSERT_TRUE(Convert(dir / "in.skeleton", dir / "ogre.skeleton.xml", false, dir));
   ASSERT_TRUE(Convert(dir / "ogre.skeleton.xml", dir / "ogre.skeleton", true, dir));
   Diagnostics diag;
-  Result<model::Skeleton> ours =
-      ox::ReadSkeleton(testing::ReadBytes(dir / "ogre.skeleton.xml"), diag);
+  Result<model::Skeleton> ours = ReadChecked(testing::ReadBytes(dir / "ogre.skeleton.xml"), diag);
   ASSERT_TRUE(ours.ok()) << ours.status().ToString();
   EXPECT_FALSE(diag.HasLoss()) << Warnings(diag);
   const model::Skeleton ogre = ReadBinary(testing::ReadBytes(dir / "ogre.skeleton"));

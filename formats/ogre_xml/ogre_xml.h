@@ -49,7 +49,18 @@ int Probe(std::span<const std::uint8_t> head);
 // rules of 4.3, clear errors where it would guess); documents we wrote (with the extension
 // attributes of 4.7) become exactly the Skeleton they were written from. model::CheckSkeleton
 // applies as for the binary reader.
-Result<model::Skeleton> ReadSkeleton(std::span<const std::uint8_t> bytes, Diagnostics& diag);
+//
+// Documents in a strict subset of XML 1.0 (skeleton_scan.h: what our writer and
+// OgreXMLConverter write) are read from a compact tree of our own scanner; every other
+// document, and every one that does not read, through tinyxml2, so results and errors are
+// always tinyxml2's. `fast_path = false` reads through tinyxml2 only (tests, the fuzzer).
+struct SkeletonXmlReadOptions {
+  bool fast_path = true;
+  // When set: whether the fast path gave the result.
+  bool* used_fast_path = nullptr;
+};
+Result<model::Skeleton> ReadSkeleton(std::span<const std::uint8_t> bytes, Diagnostics& diag,
+                                     const SkeletonXmlReadOptions& options = {});
 
 // Writes `skeleton` in Ogre's dialect, which OgreXMLConverter reads, with the exact values in
 // namespaced extension attributes (never extension elements inside <bones> or

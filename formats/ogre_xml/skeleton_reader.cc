@@ -9,41 +9,100 @@
 #include <charconv>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 
 #include "formats/ogre_xml/ogre_xml.h"
 #include "formats/ogre_xml/skeleton_dialect.h"
+#include "formats/ogre_xml/skeleton_scan.h"
 #include "formats/ogre_xml/text.h"
 
 namespace meshpress::formats::ogre_xml {
 namespace {
 
-using tinyxml2::XMLAttribute;
-using tinyxml2::XMLElement;
+// An attribute's value; nullopt when the element has no such attribute.
+using Attr = std::optional<std::string_view>;
+
+// The reader works on either tree through one of these two adapters (the subset of an
+// element it uses). Names of attributes and elements are NUL-terminated (literals or
+// std::string), as tinyxml2 needs them.
+class TinyNode {
+ public:
+  TinyNode(const tinyxml2::XMLElement* e = nullptr) : e_(e) {}  // NOLINT: implicit on purpose
+  explicit operator bool() const { return e_ != nullptr; }
+  std::string_view Name() const { return e_->Name(); }
+  int Line() const { return e_->GetLineNum(); }
+  Attr Attribute(const char* name) const {
+    const char* v = e_->Attribute(name);
+    return v ? Attr(v) : std::nullopt;
+  }
+  TinyNode FirstChild(const char* name = nullptr) const { return e_->FirstChildElement(name); }
+  TinyNode Next(const char* name = nullptr) const { return e_->NextSiblingElement(name); }
+  template <typename F>
+  void ForEachAttribute(F f) const {
+    for (const tinyxml2::XMLAttribute* a = e_->FirstAttribute(); a; a = a->Next())
+      f(std::string_view(a->Name()), std::string_view(a->Value()));
+  }
+
+ private:
+  const tinyxml2::XMLElement* e_;
+};
+
+class ScanNode {
+ public:
+  ScanNode() = default;
+  ScanNode(const XmlScan* t, std::uint32_t i) : t_(t), i_(i) {}
+  explicit operator bool() const { return i_ != XmlScan::kNone; }
+  std::string_view Name() const { return t_->Name(i_); }
+  int Line() const { return t_->Line(i_); }
+  Attr Attribute(const char* name) const {
+    const std::uint32_t a = t_->FindAttr(i_, name);
+    return a == XmlScan::kNone ? std::nullopt : Attr(t_->AttrValue(a));
+  }
+  ScanNode FirstChild(const char* name = nullptr) const { return Named(t_->FirstChild(i_), name); }
+  ScanNode Next(const char* name = nullptr) const { return Named(t_->Next(i_), name); }
+  template <typename F>
+  void ForEachAttribute(F f) const {
+    for (std::uint32_t a = t_->AttrBegin(i_), end = t_->AttrEnd(i_); a < end; ++a)
+      f(t_->AttrName(a), t_->AttrValue(a));
+  }
+
+ private:
+  ScanNode Named(std::uint32_t e, const char* name) const {
+    if (name != nullptr)
+      while (e != XmlScan::kNone && t_->Name(e) != name) e = t_->Next(e);
+    return {t_, e};
+  }
+  const XmlScan* t_ = nullptr;
+  std::uint32_t i_ = XmlScan::kNone;
+};
 
 // Float comparison (Ogre's Vector3 !=), not bits.
 bool IsUnitScale(const model::Vec3& v) {
   return v[0].value == 1.0f && v[1].value == 1.0f && v[2].value == 1.0f;
 }
 
-bool OnlyBlanks(const char* s) {
-  for (; *s; ++s)
-    if (*s != ' ' && (*s < '\t' || *s > '\r')) return false;
+bool OnlyBlanks(std::string_view s) {
+  for (char c : s)
+    if (c != ' ' && (c < '\t' || c > '\r')) return false;
   return true;
 }
 
+// The reader, on either tree (TinyNode or ScanNode).
+template <typename Node>
 class SkeletonXmlReader {
  public:
-  SkeletonXmlReader(std::span<const std::uint8_t> bytes, Diagnostics& diag)
-      : bytes_(bytes), diag_(diag), doc_(true, tinyxml2::PRESERVE_WHITESPACE) {}
-  Result<model::Skeleton> Run();
+  explicit SkeletonXmlReader(Diagnostics& diag) : diag_(diag) {}
+  // Reads the document of root element `root` (null: it has none).
+  Result<model::Skeleton> Run(Node root);
 
  private:
   // --- errors and notes ---
-  static int Line(const XMLElement* e) { return e->GetLineNum(); }
-  static Status Error(const XMLElement* e, const std::string& message) {
-    return InvalidInput("<" + std::string(e->Name()) + ">: " + message,
+  static int Line(Node e) { return e.Line(); }
+  static Status Error(Node e, const std::string& message) {
+    return InvalidInput("<" + std::string(e.Name()) + ">: " + message,
                         "line " + std::to_string(Line(e)));
   }
   // Notes and warnings of one kind are told once, with a count, the first line and the first
@@ -54,39 +113,37 @@ class SkeletonXmlReader {
 
   // --- attributes ---
   std::string Ns(const char* local) const { return prefix_ + local; }
-  const char* NsAttr(const XMLElement* e, const char* local) const {
-    return ours_ ? e->Attribute(Ns(local).c_str()) : nullptr;
+  Attr NsAttr(Node e, const char* local) const {
+    return ours_ ? e.Attribute(Ns(local).c_str()) : std::nullopt;
   }
   // The two on every chunk element and every rotation, spelled once.
-  const char* NsAttr(const XMLElement* e, const std::string& full) const {
-    return ours_ ? e->Attribute(full.c_str()) : nullptr;
+  Attr NsAttr(Node e, const std::string& full) const {
+    return ours_ ? e.Attribute(full.c_str()) : std::nullopt;
   }
   // A float as Ogre reads it: a missing attribute is `missing`, text that is not a number 0.
-  float Real(const XMLElement* e, const char* element, const char* name, float missing = 0);
-  Status Handle(const XMLElement* e, std::uint16_t& handle);
-  Status Length(const XMLElement* e, std::optional<std::uint32_t>& declared) const;
+  float Real(Node e, const char* element, const char* name, float missing = 0);
+  Status Handle(Node e, std::uint16_t& handle);
+  Status Length(Node e, std::optional<std::uint32_t>& declared) const;
   // The name in attribute `name` and, in our documents, the raw bytes of `raw_attr` when the
   // printed name is still what we write for them. `printed` is the attribute's text.
-  Status Name(const XMLElement* e, const char* name, const char* raw_attr, const char* part,
-              std::string& raw, std::string* printed = nullptr);
-  Status Rotation(const XMLElement* rotation, bool bone, model::Quat& q);
-  void Scale(const XMLElement* e, model::Vec3& v);
-  Status BoneByName(const XMLElement* e, const char* attr, std::uint16_t& handle) const;
+  Status Name(Node e, const char* name, const char* raw_attr, const char* part, std::string& raw,
+              std::string* printed = nullptr);
+  Status Rotation(Node rotation, bool bone, model::Quat& q);
+  void Scale(Node e, model::Vec3& v);
+  Status BoneByName(Node e, const char* attr, std::uint16_t& handle) const;
 
   // --- parts ---
-  Status ReadRoot(const XMLElement* root);
-  Status ReadBones(const XMLElement* bones);
-  Status ReadHierarchy(const XMLElement* hierarchy);
-  Status ReadAnimations(const XMLElement* animations);
-  Status ReadKeyframe(const XMLElement* k, model::BoneKeyframe& key);
-  Status ReadLinks(const XMLElement* links);
-  Status ReadOpaqueChunks(const XMLElement* root);
-  Status CheckChunkOrder(const XMLElement* root) const;
+  Status ReadRoot(Node root);
+  Status ReadBones(Node bones);
+  Status ReadHierarchy(Node hierarchy);
+  Status ReadAnimations(Node animations);
+  Status ReadKeyframe(Node k, model::BoneKeyframe& key);
+  Status ReadLinks(Node links);
+  Status ReadOpaqueChunks(Node root);
+  Status CheckChunkOrder(Node root) const;
   int LineOf(const model::SkeletonPlace& place) const;
 
-  std::span<const std::uint8_t> bytes_;
   Diagnostics& diag_;
-  tinyxml2::XMLDocument doc_;
   bool ours_ = false;
   std::string prefix_;
   std::string ns_len_, ns_q_;  // "mp:len", "mp:q" (or another prefix)
@@ -111,14 +168,16 @@ class SkeletonXmlReader {
   std::vector<Tally> tallies_;
 };
 
-void SkeletonXmlReader::Tell(bool loss, const std::string& part, const std::string& message,
-                             int line, const std::string& example) {
+template <typename Node>
+void SkeletonXmlReader<Node>::Tell(bool loss, const std::string& part, const std::string& message,
+                                   int line, const std::string& example) {
   auto [it, fresh] = tally_index_.emplace(part + '\n' + message, tallies_.size());
   if (fresh) tallies_.push_back({loss, part, message, example, line, 0});
   ++tallies_[it->second].count;
 }
 
-void SkeletonXmlReader::FlushTallies() {
+template <typename Node>
+void SkeletonXmlReader<Node>::FlushTallies() {
   for (const Tally& t : tallies_) {
     std::string m = t.message + (t.example.empty() ? "" : " (" + t.example + ")") +
                     (t.count > 1 ? " (" + std::to_string(t.count) + " times, first at line " +
@@ -129,45 +188,46 @@ void SkeletonXmlReader::FlushTallies() {
   tallies_.clear();
 }
 
-float SkeletonXmlReader::Real(const XMLElement* e, const char* element, const char* name,
-                              float missing) {
-  const char* s = e->Attribute(name);
-  const int line = Line(e);
-  if (s == nullptr) {
+template <typename Node>
+float SkeletonXmlReader<Node>::Real(Node e, const char* element, const char* name, float missing) {
+  const Attr s = e.Attribute(name);
+  if (!s) {
     char value[40];
     value[FormatFloat(value, missing)] = 0;
     Tell(false, "numbers",
          std::string("<") + element + "> without " + name + ": read as " + value + ", as Ogre does",
-         line);
+         Line(e));
     return missing;
   }
   float v = 0;
-  const std::size_t used = ParseOgreFloat(s, v);
+  const std::size_t used = ParseOgreFloat(*s, v);
   if (used == 0) {
     Tell(
         true, "numbers",
         std::string("<") + element + "> " + name + " that is not a number: read as 0, as Ogre does",
-        line, std::string(name) + "=\"" + s + "\"");
+        Line(e), std::string(name) + "=\"" + std::string(*s) + "\"");
     return 0;
   }
-  if (!OnlyBlanks(s + used))
+  if (used < s->size() && !OnlyBlanks(s->substr(used)))
     Tell(true, "numbers",
          std::string("<") + element + "> " + name +
              ": the text after the number is ignored, as Ogre does",
-         line, std::string(name) + "=\"" + s + "\"");
+         Line(e), std::string(name) + "=\"" + std::string(*s) + "\"");
   return v;
 }
 
-Status SkeletonXmlReader::Handle(const XMLElement* e, std::uint16_t& handle) {
+template <typename Node>
+Status SkeletonXmlReader<Node>::Handle(Node e, std::uint16_t& handle) {
   handle = 0;
-  const char* s = e->Attribute("id");
-  if (s == nullptr) {
+  const Attr id = e.Attribute("id");
+  if (!id) {
     Tell(false, "bones", "<bone> without id: handle 0, as Ogre 1.12 reads it", Line(e));
     return Status::Ok();
   }
+  const std::string s(*id);
   std::int64_t v = 0;
   const std::size_t used = ParseOgreInt(s, v);
-  if (used == 0 || !OnlyBlanks(s + used)) {
+  if (used == 0 || !OnlyBlanks(std::string_view(s).substr(used))) {
     if (!ours_ && used == 0) {
       Tell(true, "bones", "<bone> id that is not a number: handle 0, as Ogre reads it", Line(e),
            std::string("id=\"") + s + "\"");
@@ -183,49 +243,51 @@ Status SkeletonXmlReader::Handle(const XMLElement* e, std::uint16_t& handle) {
   return Status::Ok();
 }
 
-Status SkeletonXmlReader::Length(const XMLElement* e,
-                                 std::optional<std::uint32_t>& declared) const {
-  const char* s = NsAttr(e, ns_len_);
-  if (s == nullptr) return Status::Ok();
+template <typename Node>
+Status SkeletonXmlReader<Node>::Length(Node e, std::optional<std::uint32_t>& declared) const {
+  const Attr s = NsAttr(e, ns_len_);
+  if (!s) return Status::Ok();
   std::uint64_t v = 0;
-  if (!ParseUInt(s, 0xFFFFFFFFu, v))
-    return Error(e, Ns("len") + "=\"" + s + "\" is not a chunk length");
+  if (!ParseUInt(*s, 0xFFFFFFFFu, v))
+    return Error(e, Ns("len") + "=\"" + std::string(*s) + "\" is not a chunk length");
   declared = static_cast<std::uint32_t>(v);
   return Status::Ok();
 }
 
-Status SkeletonXmlReader::Name(const XMLElement* e, const char* name, const char* raw_attr,
-                               const char* part, std::string& raw, std::string* printed) {
-  const char* text = e->Attribute(name);
-  if (text == nullptr)
+template <typename Node>
+Status SkeletonXmlReader<Node>::Name(Node e, const char* name, const char* raw_attr,
+                                     const char* part, std::string& raw, std::string* printed) {
+  const Attr text = e.Attribute(name);
+  if (!text)
     Tell(false, part,
-         std::string("<") + e->Name() + "> without " + name + ": an empty name, as Ogre reads it",
+         "<" + std::string(e.Name()) + "> without " + name + ": an empty name, as Ogre reads it",
          Line(e));
-  raw = text ? text : "";
+  raw = text ? std::string(*text) : std::string();
   if (printed) *printed = raw;
-  const char* hex = NsAttr(e, raw_attr);
-  if (hex == nullptr) return Status::Ok();
+  const Attr hex = NsAttr(e, raw_attr);
+  if (!hex) return Status::Ok();
   std::string bytes;
-  if (!FromHex(hex, bytes)) return Error(e, Ns(raw_attr) + " is not hexadecimal");
+  if (!FromHex(*hex, bytes)) return Error(e, Ns(raw_attr) + " is not hexadecimal");
   if (PrintedName(bytes) == raw) {
     raw = std::move(bytes);
   } else {
     Tell(true, part,
-         std::string("<") + e->Name() + "> " + name + "=\"" + raw + "\" is not what " +
+         "<" + std::string(e.Name()) + "> " + name + "=\"" + raw + "\" is not what " +
              Ns(raw_attr) + " prints as (edited?): the " + name + " attribute wins",
          Line(e));
   }
   return Status::Ok();
 }
 
-Status SkeletonXmlReader::Rotation(const XMLElement* r, bool bone, model::Quat& q) {
+template <typename Node>
+Status SkeletonXmlReader<Node>::Rotation(Node r, bool bone, model::Quat& q) {
   const char* element = bone ? "rotation" : "rotate";
-  const XMLElement* axis = r ? r->FirstChildElement("axis") : nullptr;
+  const Node axis = r ? r.FirstChild("axis") : Node();
   if (r && !axis && !bone)
     return Error(r, "missing <axis> (OgreXMLConverter fails: \"Missing 'axis' element\")");
-  if (const char* exact = r ? NsAttr(r, ns_q_) : nullptr) {
+  if (const Attr exact = r ? NsAttr(r, ns_q_) : std::nullopt) {
     model::Quat mine;
-    std::string_view rest = exact;
+    std::string_view rest = *exact;
     for (Float32& f : mine) {
       float v = 0;
       if (!ParseFloat(NextToken(rest), v)) return Error(r, Ns("q") + " needs four numbers x y z w");
@@ -236,12 +298,12 @@ Status SkeletonXmlReader::Rotation(const XMLElement* r, bool bone, model::Quat& 
     // we wrote for it. Our text of a float reads back as that float, so comparing values is
     // comparing with our text, but for respellings of the same number.
     const AngleAxis aa = OurAngleAxis(mine);
-    auto same = [](const XMLElement* e, const char* attr, float v) {
-      const char* s = e ? e->Attribute(attr) : nullptr;
-      if (s == nullptr) return false;
+    auto same = [](Node e, const char* attr, float v) {
+      const Attr s = e ? e.Attribute(attr) : std::nullopt;
+      if (!s) return false;
       float read = 0;
-      const std::size_t used = ParseOgreFloat(s, read);
-      return used > 0 && OnlyBlanks(s + used) &&
+      const std::size_t used = ParseOgreFloat(*s, read);
+      return used > 0 && OnlyBlanks(s->substr(used)) &&
              std::bit_cast<std::uint32_t>(read) == std::bit_cast<std::uint32_t>(v);
     };
     if (same(r, "angle", aa.angle) && same(axis, "x", aa.axis[0]) && same(axis, "y", aa.axis[1]) &&
@@ -264,18 +326,19 @@ Status SkeletonXmlReader::Rotation(const XMLElement* r, bool bone, model::Quat& 
   return Status::Ok();
 }
 
-void SkeletonXmlReader::Scale(const XMLElement* e, model::Vec3& v) {
-  if (e->Attribute("factor")) {
+template <typename Node>
+void SkeletonXmlReader<Node>::Scale(Node e, model::Vec3& v) {
+  if (e.Attribute("factor")) {
     const float f = Real(e, "scale", "factor");
     v = {f, f, f};
-    if (e->Attribute("x") || e->Attribute("y") || e->Attribute("z"))
+    if (e.Attribute("x") || e.Attribute("y") || e.Attribute("z"))
       Tell(true, "numbers", "<scale> with factor and x/y/z: the factor wins, as in Ogre", Line(e));
     return;
   }
-  v[0] = e->Attribute("x") ? Real(e, "scale", "x") : 1.0f;
+  v[0] = e.Attribute("x") ? Real(e, "scale", "x") : 1.0f;
   for (int i : {1, 2}) {
     const char* axis = i == 1 ? "y" : "z";
-    if (e->Attribute(axis)) {
+    if (e.Attribute(axis)) {
       v[static_cast<std::size_t>(i)] = Real(e, "scale", axis);
     } else {
       // Ogre tests x for presence but reads y and z unconditionally: an absent one is 0.
@@ -288,10 +351,10 @@ void SkeletonXmlReader::Scale(const XMLElement* e, model::Vec3& v) {
   }
 }
 
-Status SkeletonXmlReader::BoneByName(const XMLElement* e, const char* attr,
-                                     std::uint16_t& handle) const {
-  const char* name = e->Attribute(attr);
-  const std::string key = name ? name : "";
+template <typename Node>
+Status SkeletonXmlReader<Node>::BoneByName(Node e, const char* attr, std::uint16_t& handle) const {
+  const Attr name = e.Attribute(attr);
+  const std::string key = name ? std::string(*name) : std::string();
   auto it = bone_by_name_.find(key);
   if (it == bone_by_name_.end())
     return Error(e, std::string(attr) + "=\"" + key + "\": no bone has this name" +
@@ -302,28 +365,29 @@ Status SkeletonXmlReader::BoneByName(const XMLElement* e, const char* attr,
   return Status::Ok();
 }
 
-Status SkeletonXmlReader::ReadRoot(const XMLElement* root) {
+template <typename Node>
+Status SkeletonXmlReader<Node>::ReadRoot(Node root) {
   std::optional<std::uint16_t> exact_blend;
   if (ours_) {
-    if (const char* v = NsAttr(root, "version")) s_.source.version = v;
-    if (const char* endian = NsAttr(root, "endian")) {
-      if (std::strcmp(endian, "big") == 0) {
+    if (const Attr v = NsAttr(root, "version")) s_.source.version = *v;
+    if (const Attr endian = NsAttr(root, "endian")) {
+      if (*endian == "big") {
         s_.source.byte_order = ByteOrder::kBig;
-      } else if (std::strcmp(endian, "little") != 0) {
+      } else if (*endian != "little") {
         return Error(root, Ns("endian") + " must be little or big");
       }
     }
     std::uint64_t v = 0;
-    if (const char* b = NsAttr(root, "blendmode")) {
-      if (!ParseUInt(b, 0xFFFF, v)) return Error(root, Ns("blendmode") + " is not a u16");
+    if (const Attr b = NsAttr(root, "blendmode")) {
+      if (!ParseUInt(*b, 0xFFFF, v)) return Error(root, Ns("blendmode") + " is not a u16");
       exact_blend = static_cast<std::uint16_t>(v);
     }
-    if (const char* b = NsAttr(root, "blendlen")) {
-      if (!ParseUInt(b, 0xFFFFFFFFu, v)) return Error(root, Ns("blendlen") + " is not a length");
+    if (const Attr b = NsAttr(root, "blendlen")) {
+      if (!ParseUInt(*b, 0xFFFFFFFFu, v)) return Error(root, Ns("blendlen") + " is not a length");
       s_.blend_mode_declared_length = static_cast<std::uint32_t>(v);
     }
-    if (const char* order = NsAttr(root, "order")) {
-      std::string_view rest = order;
+    if (const Attr order = NsAttr(root, "order")) {
+      std::string_view rest = *order;
       for (std::string_view tok = NextToken(rest); !tok.empty(); tok = NextToken(rest)) {
         unsigned id = 0;
         auto r = std::from_chars(tok.data(), tok.data() + tok.size(), id, 16);
@@ -333,30 +397,31 @@ Status SkeletonXmlReader::ReadRoot(const XMLElement* root) {
       }
     }
   }
-  const char* word = root->Attribute("blendmode");
-  if (ours_ && word && std::string_view(word) == BlendModeWord(exact_blend)) {
+  const Attr word = root.Attribute("blendmode");
+  if (ours_ && word && *word == BlendModeWord(exact_blend)) {
     s_.blend_mode = exact_blend;
     return Status::Ok();
   }
   // OgreXMLConverter writes [Serializer_v1.80], which always has the blend-mode chunk.
-  s_.blend_mode = word && std::strcmp(word, "cumulative") == 0 ? 1 : 0;
+  s_.blend_mode = word && *word == "cumulative" ? 1 : 0;
   if (ours_)
     Tell(true, "blend_mode",
-         std::string("blendmode=\"") + (word ? word : "") + "\" is not what " + Ns("blendmode") +
+         "blendmode=\"" + std::string(word ? *word : "") + "\" is not what " + Ns("blendmode") +
              " prints as (edited?): the blendmode attribute wins",
          Line(root));
-  else if (word && std::strcmp(word, "average") != 0 && std::strcmp(word, "cumulative") != 0)
+  else if (word && *word != "average" && *word != "cumulative")
     Tell(false, "blend_mode",
-         std::string("blendmode=\"") + word +
+         "blendmode=\"" + std::string(*word) +
              "\" is neither average nor cumulative: average, "
              "as Ogre reads it",
          Line(root));
   return Status::Ok();
 }
 
-Status SkeletonXmlReader::ReadBones(const XMLElement* bones) {
-  for (const XMLElement* e = bones->FirstChildElement(); e; e = e->NextSiblingElement()) {
-    if (std::strcmp(e->Name(), "bone") != 0)
+template <typename Node>
+Status SkeletonXmlReader<Node>::ReadBones(Node bones) {
+  for (Node e = bones.FirstChild(); e; e = e.Next()) {
+    if (e.Name() != "bone")
       return Error(e,
                    "only <bone> elements may be in <bones> (OgreXMLConverter makes a bone "
                    "of every child element and fails)");
@@ -372,16 +437,16 @@ Status SkeletonXmlReader::ReadBones(const XMLElement* bones) {
       it->second = -1;
     }
     RETURN_IF_ERROR(Length(e, b.declared_length));
-    if (const XMLElement* position = e->FirstChildElement("position")) {
+    if (Node position = e.FirstChild("position")) {
       for (std::size_t i = 0; i < 3; ++i)
         b.position[i] = Real(position, "position", i == 0 ? "x" : i == 1 ? "y" : "z");
     } else {
       Tell(false, "bones", "<bone> without <position>: (0, 0, 0), as Ogre reads it", Line(e));
     }
-    if (!e->FirstChildElement("rotation"))
+    if (!e.FirstChild("rotation"))
       Tell(false, "bones", "<bone> without <rotation>: the identity, as Ogre reads it", Line(e));
-    RETURN_IF_ERROR(Rotation(e->FirstChildElement("rotation"), true, b.orientation));
-    if (const XMLElement* scale = e->FirstChildElement("scale")) {
+    RETURN_IF_ERROR(Rotation(e.FirstChild("rotation"), true, b.orientation));
+    if (Node scale = e.FirstChild("scale")) {
       model::Vec3 v;
       Scale(scale, v);
       // Ogre's binary writer stores a scale only when it is not exactly (1, 1, 1); ours
@@ -392,9 +457,10 @@ Status SkeletonXmlReader::ReadBones(const XMLElement* bones) {
   return Status::Ok();
 }
 
-Status SkeletonXmlReader::ReadHierarchy(const XMLElement* hierarchy) {
-  for (const XMLElement* e = hierarchy->FirstChildElement(); e; e = e->NextSiblingElement()) {
-    if (std::strcmp(e->Name(), "boneparent") != 0)
+template <typename Node>
+Status SkeletonXmlReader<Node>::ReadHierarchy(Node hierarchy) {
+  for (Node e = hierarchy.FirstChild(); e; e = e.Next()) {
+    if (e.Name() != "boneparent")
       return Error(e,
                    "only <boneparent> elements may be in <bonehierarchy> (OgreXMLConverter "
                    "reads every child element as one and fails)");
@@ -407,18 +473,19 @@ Status SkeletonXmlReader::ReadHierarchy(const XMLElement* hierarchy) {
   return Status::Ok();
 }
 
-Status SkeletonXmlReader::ReadKeyframe(const XMLElement* k, model::BoneKeyframe& key) {
+template <typename Node>
+Status SkeletonXmlReader<Node>::ReadKeyframe(Node k, model::BoneKeyframe& key) {
   key.time = Real(k, "keyframe", "time");
   RETURN_IF_ERROR(Length(k, key.declared_length));
-  if (const XMLElement* t = k->FirstChildElement("translate"))
+  if (Node t = k.FirstChild("translate"))
     for (std::size_t i = 0; i < 3; ++i)
       key.translation[i] = Real(t, "translate", i == 0 ? "x" : i == 1 ? "y" : "z");
-  if (const XMLElement* r = k->FirstChildElement("rotate")) {
+  if (Node r = k.FirstChild("rotate")) {
     RETURN_IF_ERROR(Rotation(r, false, key.rotation));
   } else {
     key.rotation = {0.0f, 0.0f, 0.0f, 1.0f};
   }
-  if (const XMLElement* scale = k->FirstChildElement("scale")) {
+  if (Node scale = k.FirstChild("scale")) {
     model::Vec3 v;
     Scale(scale, v);
     if (ours_ || !IsUnitScale(v)) key.scale = v;
@@ -426,9 +493,9 @@ Status SkeletonXmlReader::ReadKeyframe(const XMLElement* k, model::BoneKeyframe&
   return Status::Ok();
 }
 
-Status SkeletonXmlReader::ReadAnimations(const XMLElement* animations) {
-  for (const XMLElement* a = animations->FirstChildElement("animation"); a;
-       a = a->NextSiblingElement("animation")) {
+template <typename Node>
+Status SkeletonXmlReader<Node>::ReadAnimations(Node animations) {
+  for (Node a = animations.FirstChild("animation"); a; a = a.Next("animation")) {
     model::SkeletonAnimation& anim = s_.animations.emplace_back();
     animation_lines_.push_back(Line(a));
     std::vector<int>& track_lines = track_lines_.emplace_back();
@@ -436,25 +503,23 @@ Status SkeletonXmlReader::ReadAnimations(const XMLElement* animations) {
     RETURN_IF_ERROR(Name(a, "name", "rawname", "animations", anim.name));
     anim.length = Real(a, "animation", "length");
     RETURN_IF_ERROR(Length(a, anim.declared_length));
-    if (const XMLElement* b = a->FirstChildElement("baseinfo")) {
+    if (Node b = a.FirstChild("baseinfo")) {
       model::SkeletonBaseInfo& base = anim.base_info.emplace();
       RETURN_IF_ERROR(Name(b, "baseanimationname", "rawbase", "animations", base.animation));
       base.time = Real(b, "baseinfo", "basekeyframetime");
       RETURN_IF_ERROR(Length(b, base.declared_length));
     }
-    const XMLElement* tracks = a->FirstChildElement("tracks");
-    if (tracks == nullptr) continue;
-    for (const XMLElement* t = tracks->FirstChildElement("track"); t;
-         t = t->NextSiblingElement("track")) {
+    Node tracks = a.FirstChild("tracks");
+    if (!tracks) continue;
+    for (Node t = tracks.FirstChild("track"); t; t = t.Next("track")) {
       model::BoneTrack& track = anim.tracks.emplace_back();
       track_lines.push_back(Line(t));
       std::vector<int>& lines = key_lines.emplace_back();
       RETURN_IF_ERROR(BoneByName(t, "bone", track.bone));
       RETURN_IF_ERROR(Length(t, track.declared_length));
-      const XMLElement* keys = t->FirstChildElement("keyframes");
-      if (keys == nullptr) continue;
-      for (const XMLElement* k = keys->FirstChildElement("keyframe"); k;
-           k = k->NextSiblingElement("keyframe")) {
+      Node keys = t.FirstChild("keyframes");
+      if (!keys) continue;
+      for (Node k = keys.FirstChild("keyframe"); k; k = k.Next("keyframe")) {
         lines.push_back(Line(k));
         RETURN_IF_ERROR(ReadKeyframe(k, track.keyframes.emplace_back()));
       }
@@ -463,12 +528,12 @@ Status SkeletonXmlReader::ReadAnimations(const XMLElement* animations) {
   return Status::Ok();
 }
 
-Status SkeletonXmlReader::ReadLinks(const XMLElement* links) {
-  for (const XMLElement* l = links->FirstChildElement("animationlink"); l;
-       l = l->NextSiblingElement("animationlink")) {
+template <typename Node>
+Status SkeletonXmlReader<Node>::ReadLinks(Node links) {
+  for (Node l = links.FirstChild("animationlink"); l; l = l.Next("animationlink")) {
     model::AnimationLink link;
     RETURN_IF_ERROR(Name(l, "skeletonName", "rawskel", "links", link.skeleton));
-    link.scale = l->Attribute("scale") ? Real(l, "animationlink", "scale") : 1.0f;
+    link.scale = l.Attribute("scale") ? Real(l, "animationlink", "scale") : 1.0f;
     RETURN_IF_ERROR(Length(l, link.declared_length));
     if (!ours_ && std::any_of(s_.links.begin(), s_.links.end(),
                               [&](const auto& other) { return other.skeleton == link.skeleton; })) {
@@ -482,26 +547,27 @@ Status SkeletonXmlReader::ReadLinks(const XMLElement* links) {
   return Status::Ok();
 }
 
-Status SkeletonXmlReader::ReadOpaqueChunks(const XMLElement* root) {
+template <typename Node>
+Status SkeletonXmlReader<Node>::ReadOpaqueChunks(Node root) {
   const std::string name = Ns("chunk");
-  for (const XMLElement* c = root->FirstChildElement(name.c_str()); c;
-       c = c->NextSiblingElement(name.c_str())) {
+  for (Node c = root.FirstChild(name.c_str()); c; c = c.Next(name.c_str())) {
     model::SkeletonOpaqueChunk& chunk = s_.opaque_chunks.emplace_back();
     chunk_lines_.push_back(Line(c));
     std::uint64_t v = 0;
-    const char* id = c->Attribute("id");
-    if (id == nullptr || !ParseUInt(id, 0xFFFF, v)) return Error(c, "id must be a chunk id");
+    const Attr id = c.Attribute("id");
+    if (!id || !ParseUInt(*id, 0xFFFF, v)) return Error(c, "id must be a chunk id");
     chunk.id = static_cast<std::uint16_t>(v);
     std::string bytes;
-    const char* hex = c->Attribute("hex");
-    if (hex == nullptr || !FromHex(hex, bytes) || bytes.size() < 6)
+    const Attr hex = c.Attribute("hex");
+    if (!hex || !FromHex(*hex, bytes) || bytes.size() < 6)
       return Error(c, "hex must hold the chunk's bytes, its 6-byte header included");
     chunk.bytes.assign(bytes.begin(), bytes.end());
   }
   return Status::Ok();
 }
 
-Status SkeletonXmlReader::CheckChunkOrder(const XMLElement* root) const {
+template <typename Node>
+Status SkeletonXmlReader<Node>::CheckChunkOrder(Node root) const {
   const std::vector<std::uint16_t>& order =
       s_.chunk_order.empty() ? model::CanonicalSkeletonOrder(s_, s_.source.version)
                              : s_.chunk_order;
@@ -527,12 +593,11 @@ Status SkeletonXmlReader::CheckChunkOrder(const XMLElement* root) const {
   // Each mp:chunk says where it stands; that must be the position the order gives it.
   const std::string name = Ns("chunk");
   std::size_t next = 0, k = 0;
-  for (const XMLElement* c = root->FirstChildElement(name.c_str()); c;
-       c = c->NextSiblingElement(name.c_str()), ++k) {
+  for (Node c = root.FirstChild(name.c_str()); c; c = c.Next(name.c_str()), ++k) {
     while (next < order.size() && order[next] != model::kSkeletonOpaqueMarker) ++next;
     std::uint64_t index = 0;
-    const char* s = c->Attribute("index");
-    if (s == nullptr || !ParseUInt(s, 0xFFFFFFFFu, index) || index != next)
+    const Attr s = c.Attribute("index");
+    if (!s || !ParseUInt(*s, 0xFFFFFFFFu, index) || index != next)
       return Error(c, "index must be " + std::to_string(next) +
                           ", the chunk's position among the top-level chunks" +
                           (s_.chunk_order.empty() ? " (after all the others)" : " in mp:order"));
@@ -541,7 +606,8 @@ Status SkeletonXmlReader::CheckChunkOrder(const XMLElement* root) const {
   return Status::Ok();
 }
 
-int SkeletonXmlReader::LineOf(const model::SkeletonPlace& p) const {
+template <typename Node>
+int SkeletonXmlReader<Node>::LineOf(const model::SkeletonPlace& p) const {
   using Kind = model::SkeletonPlace::Kind;
   auto at = [](const std::vector<int>& lines, std::size_t i, int fallback) {
     return i < lines.size() ? lines[i] : fallback;
@@ -568,51 +634,37 @@ int SkeletonXmlReader::LineOf(const model::SkeletonPlace& p) const {
   return root_line_;
 }
 
-Result<model::Skeleton> SkeletonXmlReader::Run() {
-  if (bytes_.empty()) return InvalidInput("empty file: not an Ogre XML skeleton", "line 1");
-  // XML allows no NUL character; tinyxml2 would stop reading at one as if the file ended.
-  if (const void* nul = std::memchr(bytes_.data(), 0, bytes_.size())) {
-    const auto* at = static_cast<const std::uint8_t*>(nul);
-    const std::size_t line = 1 + static_cast<std::size_t>(std::count(bytes_.data(), at, '\n'));
-    return InvalidInput("a NUL byte, which XML does not allow (a UTF-16 or binary file?)",
-                        "line " + std::to_string(line));
-  }
-  if (doc_.Parse(reinterpret_cast<const char*>(bytes_.data()), bytes_.size()) !=
-      tinyxml2::XML_SUCCESS) {
-    std::string what = doc_.ErrorStr() ? doc_.ErrorStr() : "malformed XML";
-    return InvalidInput("malformed XML: " + what, "line " + std::to_string(doc_.ErrorLineNum()));
-  }
-  const XMLElement* root = doc_.RootElement();
-  if (root == nullptr || std::strcmp(root->Name(), "skeleton") != 0)
+template <typename Node>
+Result<model::Skeleton> SkeletonXmlReader<Node>::Run(Node root) {
+  if (!root || root.Name() != "skeleton")
     return InvalidInput(
-        std::string("the root element is <") + (root ? root->Name() : "") + ">, not <skeleton>",
-        "line " + std::to_string(root ? root->GetLineNum() : 1));
+        "the root element is <" + std::string(root ? root.Name() : "") + ">, not <skeleton>",
+        "line " + std::to_string(root ? root.Line() : 1));
   root_line_ = Line(root);
-  for (const XMLAttribute* a = root->FirstAttribute(); a; a = a->Next()) {
-    std::string_view n = a->Name();
-    if (n.starts_with("xmlns:") && kNamespace == a->Value()) {
+  root.ForEachAttribute([&](std::string_view n, std::string_view value) {
+    if (n.starts_with("xmlns:") && kNamespace == value) {
       ours_ = true;
       prefix_ = std::string(n.substr(6)) + ":";
       ns_len_ = Ns("len");
       ns_q_ = Ns("q");
     }
-  }
+  });
   s_.source.format = "ogre-skeleton-xml";
   s_.source.version = model::kSkeletonVersion180;  // what OgreXMLConverter writes
   RETURN_IF_ERROR(ReadRoot(root));
 
-  const XMLElement* bones = root->FirstChildElement("bones");
-  const XMLElement* hierarchy = root->FirstChildElement("bonehierarchy");
-  const XMLElement* animations = root->FirstChildElement("animations");
-  const XMLElement* links = root->FirstChildElement("animationlinks");
+  Node bones = root.FirstChild("bones");
+  Node hierarchy = root.FirstChild("bonehierarchy");
+  Node animations = root.FirstChild("animations");
+  Node links = root.FirstChild("animationlinks");
   if (bones && !hierarchy)
     return Error(bones,
                  "there is no <bonehierarchy> (write an empty one for a skeleton without "
                  "parents): OgreXMLConverter 1.12 would read the bone names and silently "
                  "drop everything else");
-  if (!bones && ((hierarchy && hierarchy->FirstChildElement()) ||
-                 (animations && animations->FirstChildElement("animation")) ||
-                 (links && links->FirstChildElement("animationlink"))))
+  if (!bones && ((hierarchy && hierarchy.FirstChild()) ||
+                 (animations && animations.FirstChild("animation")) ||
+                 (links && links.FirstChild("animationlink"))))
     return Error(root, "there is no <bones>: OgreXMLConverter would read nothing of this document");
   if (bones) {
     RETURN_IF_ERROR(ReadBones(bones));
@@ -633,10 +685,51 @@ Result<model::Skeleton> SkeletonXmlReader::Run() {
   return std::move(s_);
 }
 
+// The tinyxml2 path: every document, and the canonical errors.
+Result<model::Skeleton> ReadWithTinyXml(std::span<const std::uint8_t> bytes, Diagnostics& diag) {
+  tinyxml2::XMLDocument doc(true, tinyxml2::PRESERVE_WHITESPACE);
+  if (doc.Parse(reinterpret_cast<const char*>(bytes.data()), bytes.size()) !=
+      tinyxml2::XML_SUCCESS) {
+    std::string what = doc.ErrorStr() ? doc.ErrorStr() : "malformed XML";
+    return InvalidInput("malformed XML: " + what, "line " + std::to_string(doc.ErrorLineNum()));
+  }
+  return SkeletonXmlReader<TinyNode>(diag).Run(doc.RootElement());
+}
+
+// The fast path: a document in the scanner's subset (skeleton_scan.h) that reads without an
+// error; nullopt for every other one (the caller reads it with tinyxml2, for its messages).
+std::optional<model::Skeleton> ReadWithScan(std::span<const std::uint8_t> bytes,
+                                            Diagnostics& diag) {
+  XmlScan tree;
+  if (!tree.Scan(bytes) || tree.size() == 0) return std::nullopt;
+  Diagnostics mine;
+  Result<model::Skeleton> s = SkeletonXmlReader<ScanNode>(mine).Run(ScanNode(&tree, 0));
+  if (!s.ok()) return std::nullopt;
+  for (const Warning& w : mine.warnings())
+    w.loss ? diag.Warn(w.part, w.message) : diag.Note(w.part, w.message);
+  return std::move(s).value();
+}
+
 }  // namespace
 
-Result<model::Skeleton> ReadSkeleton(std::span<const std::uint8_t> bytes, Diagnostics& diag) {
-  return SkeletonXmlReader(bytes, diag).Run();
+Result<model::Skeleton> ReadSkeleton(std::span<const std::uint8_t> bytes, Diagnostics& diag,
+                                     const SkeletonXmlReadOptions& options) {
+  if (options.used_fast_path) *options.used_fast_path = false;
+  if (bytes.empty()) return InvalidInput("empty file: not an Ogre XML skeleton", "line 1");
+  // XML allows no NUL character; tinyxml2 would stop reading at one as if the file ended.
+  if (const void* nul = std::memchr(bytes.data(), 0, bytes.size())) {
+    const auto* at = static_cast<const std::uint8_t*>(nul);
+    const std::size_t line = 1 + static_cast<std::size_t>(std::count(bytes.data(), at, '\n'));
+    return InvalidInput("a NUL byte, which XML does not allow (a UTF-16 or binary file?)",
+                        "line " + std::to_string(line));
+  }
+  if (options.fast_path) {
+    if (std::optional<model::Skeleton> s = ReadWithScan(bytes, diag)) {
+      if (options.used_fast_path) *options.used_fast_path = true;
+      return std::move(*s);
+    }
+  }
+  return ReadWithTinyXml(bytes, diag);
 }
 
 int ProbeSkeleton(std::span<const std::uint8_t> head) {
