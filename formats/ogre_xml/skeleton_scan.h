@@ -70,13 +70,16 @@ class XmlScan {
     const Attribute& x = attrs_[a];
     return {((x.bits & 1) ? decoded_.data() : doc_) + x.value, x.bits >> 8};
   }
-  // The attribute `name` of `e`, kNone when it has none.
-  std::uint32_t FindAttr(std::uint32_t e, std::string_view name) const {
+  // The attribute `name` (NUL-terminated) of `e`, kNone when it has none. Compares in place:
+  // no strlen or memcmp call per lookup (the reader makes several per keyframe).
+  std::uint32_t FindAttr(std::uint32_t e, const char* name) const {
     for (std::uint32_t a = AttrBegin(e), end = AttrEnd(e); a < end; ++a) {
       const Attribute& x = attrs_[a];
-      if (((x.bits >> 1) & 0x7F) == name.size() &&
-          std::memcmp(doc_ + x.name, name.data(), name.size()) == 0)
-        return a;
+      const char* p = doc_ + x.name;
+      const std::uint32_t n = (x.bits >> 1) & 0x7F;
+      std::uint32_t i = 0;
+      while (i < n && name[i] == p[i]) ++i;
+      if (i == n && name[n] == 0) return a;
     }
     return kNone;
   }

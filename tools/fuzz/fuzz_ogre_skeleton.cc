@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target for the skeleton readers: an input starting with '<' goes to the
 // .skeleton.xml reader, any other to the binary .skeleton reader (both ways of reading
-// lengths). Every input is rejected with a location or read; what is read is written back:
-// a binary file comes back byte-identical (also through our XML), and every writer's output
-// reads back to the same Skeleton.
+// lengths). Every input is rejected with a location or read, and the XML reader's fast path
+// reads every input as its tinyxml2 path does; what is read is written back: a binary file
+// comes back byte-identical (also through our XML), and every writer's output reads back to
+// the same Skeleton.
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -74,6 +75,18 @@ std::optional<std::vector<std::uint8_t>> ThroughBinary(const Skeleton& s) {
 void FuzzXml(std::span<const std::uint8_t> data) {
   Diagnostics diag;
   Result<Skeleton> s = ox::ReadSkeleton(data, diag);
+  // The fast path (our scanner's tree) reads every document as the tinyxml2 path does: the
+  // same skeleton, diagnostics and error.
+  Diagnostics tiny_diag;
+  ox::SkeletonXmlReadOptions tiny_only;
+  tiny_only.fast_path = false;
+  const Result<Skeleton> tiny = ox::ReadSkeleton(data, tiny_diag, tiny_only);
+  if (s.ok() != tiny.ok()) Fail("the fast path and tinyxml2 disagree on success:", tiny.status());
+  if (s.ok() && !(*s == *tiny)) Fail("the fast path reads another skeleton than tinyxml2");
+  if (!s.ok() && s.status().ToString() != tiny.status().ToString())
+    Fail("the fast path's error is not tinyxml2's:", s.status());
+  if (!(diag.warnings() == tiny_diag.warnings()))
+    Fail("the fast path's diagnostics are not tinyxml2's");
   if (!s.ok()) {
     if (s.status().code() == meshpress::ErrorCode::kInvalidInput &&
         s.status().location().rfind("line ", 0) != 0)
