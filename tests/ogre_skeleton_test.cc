@@ -1044,6 +1044,23 @@ TEST(SkeletonWriter, NewContentGetsOgresLayout) {
   EXPECT_TRUE(rdiag.empty());
 }
 
+// A v1.80 skeleton without the blend-mode chunk (Ogre always writes one, a hand-made file may
+// not) is in Ogre's order all the same: it reads back with no chunk order of its own, exactly
+// as it was written (the fuzzer found the reader keeping an order the XML reader did not).
+TEST(SkeletonWriter, Version180WithoutBlendModeKeepsNoChunkOrder) {
+  Skeleton s = NewSkeleton();
+  s.blend_mode.reset();
+  Diagnostics diag;
+  std::vector<std::uint8_t> bytes = WriteOrDie(s, diag);
+  EXPECT_EQ(LoadUnsigned<std::uint16_t>(bytes.data() + 21, ByteOrder::kLittle), 0x2000);
+  Diagnostics rdiag;
+  Skeleton back = ReadOrDie(bytes, rdiag);
+  EXPECT_TRUE(back.chunk_order.empty());
+  EXPECT_FALSE(back.blend_mode.has_value());
+  back.source.format.clear();
+  EXPECT_EQ(back, s);
+}
+
 TEST(SkeletonWriter, Version110DropsWhatItCannotHold) {
   Skeleton s = NewSkeleton();
   s.blend_mode = 1;

@@ -270,7 +270,7 @@ Result<Skeleton> Reader::Run() {
                                     " stored chunk lengths differ from Ogre's; read by content as "
                                     "Ogre does and kept for rewriting: " +
                                     mismatches_ + (length_mismatches_ > 4 ? "; ..." : ""));
-  if (order != model::CanonicalSkeletonOrder(skel_, version_)) skel_.chunk_order = std::move(order);
+  if (order != model::CanonicalSkeletonOrder(skel_)) skel_.chunk_order = std::move(order);
   return std::move(skel_);
 }
 

@@ -18,7 +18,7 @@ std::string Quoted(const std::string& raw) { return "'" + model::OgreName(raw) +
 
 // The chunk order to write: the file's (chunk_order) when it still describes the skeleton's
 // content, else Ogre's; the blend-mode chunk where it stood, or first when it is added.
-std::vector<std::uint16_t> TopLevelOrder(const Skeleton& s, const char* version, bool write_blend) {
+std::vector<std::uint16_t> TopLevelOrder(const Skeleton& s, bool write_blend) {
   std::array<std::size_t, 6> want = {s.blend_mode ? 1u : 0u, s.bones.size(),
                                      s.parents.size(),       s.animations.size(),
                                      s.links.size(),         s.opaque_chunks.size()};
@@ -51,7 +51,7 @@ std::vector<std::uint16_t> TopLevelOrder(const Skeleton& s, const char* version,
     ++have[static_cast<std::size_t>(k)];
   }
   const std::vector<std::uint16_t>& base =
-      usable && have == want ? s.chunk_order : model::CanonicalSkeletonOrder(s, version);
+      usable && have == want ? s.chunk_order : model::CanonicalSkeletonOrder(s);
   std::vector<std::uint16_t> order;
   order.reserve(base.size() + 1);
   bool placed = false;
@@ -220,7 +220,7 @@ Result<std::vector<std::uint8_t>> Writer::Run(const std::string& header, const c
   const bool write_blend =
       !drop && (s_.blend_mode || (SameVersion(version, model::kSkeletonVersion180) &&
                                   SameVersion(source, model::kSkeletonVersion110)));
-  std::vector<std::uint16_t> order = TopLevelOrder(s_, version, write_blend);
+  std::vector<std::uint16_t> order = TopLevelOrder(s_, write_blend);
   RETURN_IF_ERROR(Validate(order));
 
   if (drop && s_.blend_mode) {

@@ -569,8 +569,7 @@ Status SkeletonXmlReader<Node>::ReadOpaqueChunks(Node root) {
 template <typename Node>
 Status SkeletonXmlReader<Node>::CheckChunkOrder(Node root) const {
   const std::vector<std::uint16_t>& order =
-      s_.chunk_order.empty() ? model::CanonicalSkeletonOrder(s_, s_.source.version)
-                             : s_.chunk_order;
+      s_.chunk_order.empty() ? model::CanonicalSkeletonOrder(s_) : s_.chunk_order;
   if (!s_.chunk_order.empty()) {
     auto count = [&](std::uint16_t id) {
       return static_cast<std::size_t>(std::count(order.begin(), order.end(), id));

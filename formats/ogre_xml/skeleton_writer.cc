@@ -22,10 +22,11 @@ class SkeletonXmlWriter {
 
  private:
   // --- text ---
-  // The text goes into out_[0, used_): out_ is grown ahead (geometrically, from an estimate)
-  // and cut to used_ at the end, so that each piece is one memcpy.
+  // The text goes into out_[0, used_): out_'s capacity is reserved ahead from an estimate
+  // (untouched capacity costs no memory) and its size grows 64 KB at a time, so each piece
+  // is one memcpy and only the pages written are ever touched.
   std::uint8_t* Room(std::size_t n) {
-    if (used_ + n > out_.size()) out_.resize(std::max(2 * out_.size(), used_ + n));
+    if (used_ + n > out_.size()) out_.resize(used_ + std::max<std::size_t>(n, 64 * 1024));
     std::uint8_t* at = out_.data() + used_;
     used_ += n;
     return at;
@@ -302,8 +303,7 @@ void SkeletonXmlWriter::Links() {
 
 void SkeletonXmlWriter::OpaqueChunks() {
   const std::vector<std::uint16_t> order =
-      s_.chunk_order.empty() ? model::CanonicalSkeletonOrder(s_, s_.source.version)
-                             : s_.chunk_order;
+      s_.chunk_order.empty() ? model::CanonicalSkeletonOrder(s_) : s_.chunk_order;
   std::size_t next = 0;
   for (const model::SkeletonOpaqueChunk& c : s_.opaque_chunks) {
     while (next < order.size() && order[next] != model::kSkeletonOpaqueMarker) ++next;
@@ -335,8 +335,8 @@ Result<std::vector<std::uint8_t>> SkeletonXmlWriter::Run() {
   std::size_t keyframes = 0;
   for (const model::SkeletonAnimation& a : s_.animations)
     for (const model::BoneTrack& t : a.tracks) keyframes += t.keyframes.size();
-  // About what the corpus takes (Sinbad: 260 bytes per keyframe); more grows the buffer.
-  out_.resize(4096 + 400 * s_.bones.size() + 270 * keyframes);
+  // More than the corpus takes (Sinbad 260, jaiqua 281 bytes per keyframe).
+  out_.reserve(8192 + 500 * s_.bones.size() + 400 * keyframes);
 
   Put("<?xml version=\"1.0\"?>\n<skeleton");
   Attr("blendmode", BlendModeWord(s_.blend_mode));

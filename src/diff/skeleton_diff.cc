@@ -77,8 +77,7 @@ class Comparer {
     if (a_.blend_mode != b_.blend_mode)
       Add("blend mode: " + blend(a_.blend_mode) + " vs " + blend(b_.blend_mode), false);
     auto order = [](const Skeleton& s) {
-      return s.chunk_order.empty() ? model::CanonicalSkeletonOrder(s, s.source.version)
-                                   : s.chunk_order;
+      return s.chunk_order.empty() ? model::CanonicalSkeletonOrder(s) : s.chunk_order;
     };
     // Both in Ogre's order: what differs is the blend mode chunk, reported above.
     if ((!a_.chunk_order.empty() || !b_.chunk_order.empty()) && order(a_) != order(b_))

@@ -228,10 +228,9 @@ std::string OgreName(const std::string& raw) {
   return raw;
 }
 
-std::vector<std::uint16_t> CanonicalSkeletonOrder(const Skeleton& skeleton,
-                                                  const std::string& version) {
+std::vector<std::uint16_t> CanonicalSkeletonOrder(const Skeleton& skeleton) {
   std::vector<std::uint16_t> order;
-  if (skeleton.blend_mode || version == kSkeletonVersion180) order.push_back(kSkeletonBlendMode);
+  if (skeleton.blend_mode) order.push_back(kSkeletonBlendMode);
   order.insert(order.end(), skeleton.bones.size(), kSkeletonBone);
   order.insert(order.end(), skeleton.parents.size(), kSkeletonBoneParent);
   order.insert(order.end(), skeleton.animations.size(), kSkeletonAnimation);

@@ -144,11 +144,11 @@ inline constexpr std::size_t kOgreMaxBones = 256;
 // A name as Ogre sees it: the raw bytes less one trailing 0x0D.
 std::string OgreName(const std::string& raw);
 
-// The top-level chunk ids of `skeleton`, in the order Ogre's writer of `version` puts them:
-// blend mode (v1.80: always), bones, parent records, animations, links; opaque chunks last.
-// The blend-mode chunk appears when the skeleton has one or `version` is v1.80.
-std::vector<std::uint16_t> CanonicalSkeletonOrder(const Skeleton& skeleton,
-                                                  const std::string& version);
+// The top-level chunk ids of what `skeleton` holds, in the order Ogre's writer puts them:
+// blend mode (when the skeleton has one), bones, parent records, animations, links; opaque
+// chunks last. (Ogre's v1.80 writer always writes a blend mode: the .skeleton writer adds one
+// when it converts a v1.10 skeleton, which is not a matter of order.)
+std::vector<std::uint16_t> CanonicalSkeletonOrder(const Skeleton& skeleton);
 
 // --- validation ------------------------------------------------------------------------------
 

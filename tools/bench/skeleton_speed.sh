@@ -1,58 +1,60 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Whole-process time and peak memory of .skeleton -> .skeleton.xml and back, meshpress against
-# OgreXMLConverter in the same run (interleaved), several runs each, medians and ratios
-# (markdown on stdout). XML -> binary: each tool reads its own XML (OgreXMLConverter with -o,
-# so that it does only what we do: no animation optimiser), and meshpress Ogre's XML too.
+# OgreXMLConverter 1.12 in the same run (markdown on stdout). Time: hyperfine's mean (RUNS runs
+# after 3 warm-ups, no shell); memory: peak RSS of one run (/usr/bin/time). XML -> binary: each
+# tool reads its own XML (OgreXMLConverter with -o, so that it does only what we do: no
+# animation optimiser), and meshpress Ogre's XML too. Needs tools/install-deps.sh --bench.
 #   tools/bench/skeleton_speed.sh [RUNS] [SKELETON...]
-#     (default 9 runs; Sinbad's and jaiqua's skeletons from ../shared/corpus/ogre-media)
+#     (default 30 runs; Sinbad's and jaiqua's skeletons from ../shared/corpus/ogre-media)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-runs=${1:-9}
+runs=${1:-30}
 shift || true
 media=../shared/corpus/ogre-media
 (($# > 0)) || set -- "$media/packs/Sinbad/Sinbad.skeleton" "$media/models/jaiqua.skeleton"
-bin=build/tools/meshpress
+bin=$PWD/build/tools/meshpress
 [[ -x $bin ]] || { echo "build first: cmake --build build" >&2; exit 1; }
-command -v OgreXMLConverter >/dev/null || { echo "needs ogre-1.12-tools" >&2; exit 1; }
+for tool in OgreXMLConverter hyperfine jq /usr/bin/time; do
+  command -v "$tool" >/dev/null || { echo "needs $tool (tools/install-deps.sh --bench)" >&2; exit 1; }
+done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# measure NAME CMD...: appends "seconds kilobytes" of one run to $work/NAME
-measure() {
-  local name=$1; shift
-  /usr/bin/time -f "%e %M" -o "$work/t" "$@" >/dev/null 2>&1
-  cat "$work/t" >> "$work/$name"
+mean_ms() {  # command...: hyperfine's mean in ms
+  hyperfine -N -w 3 -r "$runs" --export-json "$work/h.json" "$*" >/dev/null 2>&1
+  jq '.results[0].mean * 1000' "$work/h.json"
 }
-median() { sort -n | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
-col() { awk -v c="$2" '{print $c}' "$work/$1" | median; }
-row() {  # label ours-file ogre-file
+peak_mb() {  # command...: peak RSS in MB of one run
+  /usr/bin/time -f "%M" -o "$work/t" "$@" >/dev/null 2>&1
+  awk '{printf "%.1f", $1 / 1024}' "$work/t"
+}
+row() {  # label "ours command" "ogre command"
   local ot gt om gm
-  ot=$(col "$2" 1); gt=$(col "$3" 1); om=$(col "$2" 2); gm=$(col "$3" 2)
+  ot=$(mean_ms $2); gt=$(mean_ms $3)
+  # shellcheck disable=SC2086 # the commands are words
+  om=$(peak_mb $2); gm=$(peak_mb $3)
   awk -v l="$1" -v ot="$ot" -v gt="$gt" -v om="$om" -v gm="$gm" 'BEGIN {
-    printf "| %s | %.3f | %.3f | %.1fx | %.1f | %.1f | %.1fx |\n", l, ot, gt, gt/ot, om/1024,
-      gm/1024, gm/om }'
+    printf "| %s | %.1f | %.1f | %.1fx | %.1f | %.1f | %.1fx |\n", l, ot, gt, gt/ot, om, gm, gm/om }'
 }
 
-echo "$runs runs each, medians; whole process (/usr/bin/time: elapsed, peak RSS)."
+echo "$runs runs each after 3 warm-ups, hyperfine means; peak RSS of one run."
 echo
-echo '| file, direction | meshpress s | OgreXMLConverter s | speed-up | meshpress peak MB | Ogre peak MB | less memory |'
+echo '| file, direction | meshpress ms | OgreXMLConverter ms | speed-up | meshpress peak MB | Ogre peak MB | less memory |'
 echo '| --- | --- | --- | --- | --- | --- | --- |'
+ogre="OgreXMLConverter -q -log /dev/null"
+row "start-up: meshpress --version, OgreXMLConverter on fish.skeleton (672 B)" "$bin --version" \
+  "$ogre $media/models/fish.skeleton $work/fish.skeleton.xml"
 for skel in "$@"; do
   name=$(basename "$skel" .skeleton)
-  rm -f "$work"/ours_* "$work"/ogre_*
   cp "$skel" "$work/in.skeleton"
   "$bin" convert "$work/in.skeleton" "$work/ours.skeleton.xml"
-  OgreXMLConverter -q -log /dev/null "$work/in.skeleton" "$work/ogre.skeleton.xml"
-  for ((i = 0; i < runs; i++)); do
-    measure ours_b2x "$bin" convert "$work/in.skeleton" "$work/o1.skeleton.xml"
-    measure ogre_b2x OgreXMLConverter -q -log /dev/null "$work/in.skeleton" "$work/o2.skeleton.xml"
-    measure ours_x2b "$bin" convert "$work/ours.skeleton.xml" "$work/o3.skeleton"
-    measure ogre_x2b OgreXMLConverter -q -o -log /dev/null "$work/ogre.skeleton.xml" \
-      "$work/o4.skeleton"
-    measure ours_ox2b "$bin" convert "$work/ogre.skeleton.xml" "$work/o5.skeleton"
-  done
-  row "$name ($(stat -c %s "$skel") B), binary -> XML" ours_b2x ogre_b2x
-  row "$name, XML -> binary (own XML)" ours_x2b ogre_x2b
-  row "$name, XML -> binary (Ogre's XML)" ours_ox2b ogre_x2b
+  $ogre "$work/in.skeleton" "$work/ogre.skeleton.xml"
+  row "$name ($(stat -c %s "$skel") B), binary -> XML" \
+    "$bin convert $work/in.skeleton $work/o1.skeleton.xml" \
+    "$ogre $work/in.skeleton $work/o2.skeleton.xml"
+  row "$name, XML -> binary (own XML)" "$bin convert $work/ours.skeleton.xml $work/o3.skeleton" \
+    "$ogre -o $work/ogre.skeleton.xml $work/o4.skeleton"
+  row "$name, XML -> binary (Ogre's XML)" "$bin convert $work/ogre.skeleton.xml $work/o5.skeleton" \
+    "$ogre -o $work/ogre.skeleton.xml $work/o4.skeleton"
 done

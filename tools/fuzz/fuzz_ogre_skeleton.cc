@@ -39,7 +39,7 @@ Skeleton Comparable(Skeleton s) {
   s.source.format.clear();
   const char* version = os::FindVersionByHeader(s.source.version);
   if (version == nullptr) s.source.version = version = meshpress::model::kSkeletonVersion180;
-  if (s.chunk_order == meshpress::model::CanonicalSkeletonOrder(s, version)) s.chunk_order.clear();
+  if (s.chunk_order == meshpress::model::CanonicalSkeletonOrder(s)) s.chunk_order.clear();
   return s;
 }
 
