@@ -95,7 +95,7 @@ wait "$second" || failed=1
 rm -rf "$web_seeds"
 # fuzz_ogre_skeleton reads binary skeletons and, for inputs starting with '<', .skeleton.xml.
 # Its seeds: the corpus skeletons (v1.10, little-endian), OgreXMLConverter's XML of the small
-# ones and its big-endian v1.80 binaries of that XML.
+# ones and its big-endian v1.80 binaries of that XML, and our own XML of them (the mp: extras).
 skeleton_seeds=$(mktemp -d)
 cp ../shared/corpus/ogre-media/models/*.skeleton "$skeleton_seeds/"
 for s in fish penguin robot spine.mesh; do
@@ -105,6 +105,8 @@ for s in fish penguin robot spine.mesh; do
        } >/dev/null 2>&1; then
     cat "$log"; echo "making the fuzz_ogre_skeleton seeds of $s failed"; exit 1
   fi
+  build/tools/meshpress convert "../shared/corpus/ogre-media/models/$s.skeleton" \
+    "$skeleton_seeds/$s.ours.skeleton.xml" >/dev/null
 done
 rm -f "$skeleton_seeds/converter.log"
 run_fuzzer fuzz_ogre_skeleton "$skeleton_seeds" || failed=1
