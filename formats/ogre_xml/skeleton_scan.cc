@@ -39,7 +39,9 @@ bool IsXmlChar(std::uint32_t c) {
 // byte, and these bytes are a few percent of a document).
 std::size_t CountByte(const char* p, const char* end, char c) {
   std::size_t n = 0;
-  while (const void* hit = std::memchr(p, c, static_cast<std::size_t>(end - p))) {
+  while (p < end) {
+    const void* hit = std::memchr(p, c, static_cast<std::size_t>(end - p));
+    if (hit == nullptr) break;
     ++n;
     p = static_cast<const char*>(hit) + 1;
   }
@@ -135,8 +137,8 @@ bool XmlScan::Scan(std::span<const std::uint8_t> bytes) {
   elements_.clear();
   attrs_.clear();
   decoded_.clear();
-  // 32-bit offsets; tinyxml2 counts lines in an int.
-  if (bytes.size() >= 0x7FFFFFFFu) return false;
+  // 32-bit offsets; tinyxml2 counts lines in an int. An empty document is tinyxml2's error.
+  if (bytes.empty() || bytes.size() >= 0x7FFFFFFFu) return false;
   const char* const s = reinterpret_cast<const char*>(bytes.data());
   const char* const end = s + bytes.size();
   doc_ = s;
