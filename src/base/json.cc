@@ -111,27 +111,31 @@ JsonWriter& JsonWriter::UInt(std::string_view key, std::uint64_t value) {
   return *this;
 }
 
-JsonWriter& JsonWriter::Double(std::string_view key, double value) {
-  Key(key);
+namespace {
+
+// The shortest round-trip text of `value` in its own type; null when it is not finite.
+template <typename T>
+void AppendNumber(std::string& out, T value) {
   if (!std::isfinite(value)) {
-    out_ += "null";
-    return *this;
+    out += "null";
+    return;
   }
   char buf[32];
   auto r = std::to_chars(buf, buf + sizeof buf, value);
-  out_.append(buf, r.ptr);
+  out.append(buf, r.ptr);
+}
+
+}  // namespace
+
+JsonWriter& JsonWriter::Double(std::string_view key, double value) {
+  Key(key);
+  AppendNumber(out_, value);
   return *this;
 }
 
 JsonWriter& JsonWriter::Float(std::string_view key, float value) {
   Key(key);
-  if (!std::isfinite(value)) {
-    out_ += "null";
-    return *this;
-  }
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, value);
-  out_.append(buf, r.ptr);
+  AppendNumber(out_, value);
   return *this;
 }
 

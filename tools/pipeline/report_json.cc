@@ -9,6 +9,18 @@
 namespace meshpress::pipeline {
 namespace {
 
+// `structure`: what a diff found, people's words and whether it changes what the file is.
+void JsonStructure(JsonWriter& j, const std::vector<diff::StructuralChange>& changes) {
+  j.BeginArray("structure");
+  for (const diff::StructuralChange& c : changes) {
+    j.BeginObject();
+    j.String("change", c.what);
+    j.Bool("significant", c.significant);
+    j.EndObject();
+  }
+  j.EndArray();
+}
+
 void JsonVec(JsonWriter& j, const char* key, const diff::Vec3& v) {
   j.BeginArray(key);
   for (double x : v) j.Double("", x);
@@ -142,14 +154,7 @@ std::string DiffJson(const std::string& a, const std::string& b, const diff::Dif
   JsonVec(j, "position", r.worst.position);
   j.Double("distance", r.worst.distance);
   j.EndObject();
-  j.BeginArray("structure");
-  for (const diff::StructuralChange& c : r.structure) {
-    j.BeginObject();
-    j.String("change", c.what);
-    j.Bool("significant", c.significant);
-    j.EndObject();
-  }
-  j.EndArray();
+  JsonStructure(j, r.structure);
   j.BeginArray("submeshes");
   for (const diff::SubmeshDiff& s : r.submeshes) {
     j.BeginObject();
@@ -347,14 +352,7 @@ std::string SkeletonDiffJson(const std::string& a, const std::string& b,
   JsonDeviation(j, "position", r.position);
   JsonDeviation(j, "orientation", r.orientation);
   JsonDeviation(j, "scale", r.scale);
-  j.BeginArray("structure");
-  for (const diff::StructuralChange& c : r.structure) {
-    j.BeginObject();
-    j.String("change", c.what);
-    j.Bool("significant", c.significant);
-    j.EndObject();
-  }
-  j.EndArray();
+  JsonStructure(j, r.structure);
   j.EndObject();
   return j.str();
 }
