@@ -42,6 +42,15 @@ Result<std::vector<std::uint8_t>> WriteOgreBinary(const model::Asset& asset,
   return ogre_binary::Write(asset, o, diag);
 }
 
+// Formats with one version and byte order: the options that choose them are refused.
+Status RejectBinaryOptions(const WriteOptions& options, const char* what) {
+  if (!options.version.empty() || options.byte_order)
+    return Status(ErrorCode::kUnsupported,
+                  std::string("a format version and byte order do not apply to ") + what)
+        .About(Setting::kVersionOrByteOrder);
+  return Status();
+}
+
 Result<model::Asset> ReadOgreXml(std::span<const std::uint8_t> bytes, Diagnostics& diag,
                                  const ReadOptions&) {
   return ogre_xml::Read(bytes, diag);
@@ -92,11 +101,7 @@ Result<model::Skeleton> ReadOgreSkeletonXml(std::span<const std::uint8_t> bytes,
 }
 
 Status CheckOgreSkeletonXml(const WriteOptions& options) {
-  if (!options.version.empty() || options.byte_order)
-    return Status(ErrorCode::kUnsupported,
-                  "a format version and byte order apply to binary .skeleton output, not XML")
-        .About(Setting::kVersionOrByteOrder);
-  return Status();
+  return RejectBinaryOptions(options, ".skeleton.xml (they are for binary .skeleton output)");
 }
 
 Result<std::vector<std::uint8_t>> WriteOgreSkeletonXml(const model::Skeleton& skeleton,
@@ -133,14 +138,6 @@ draco_io::WebWriteOptions WebOptions(const WriteOptions& options) {
   o.compress = options.draco;
   o.max_error = options.max_error;
   return o;
-}
-
-Status RejectBinaryOptions(const WriteOptions& options, const char* what) {
-  if (!options.version.empty() || options.byte_order)
-    return Status(ErrorCode::kUnsupported,
-                  std::string("a format version and byte order do not apply to ") + what)
-        .About(Setting::kVersionOrByteOrder);
-  return Status();
 }
 
 Result<model::Asset> ReadDrc(std::span<const std::uint8_t> bytes, Diagnostics& diag,

@@ -14,7 +14,8 @@ endif()
 add_test(NAME corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/if_corpus.sh ${MESHPRESS_CORPUS_DIR} true)
 set_tests_properties(corpus PROPERTIES SKIP_RETURN_CODE 77)
 
-add_library(meshpress_test_util STATIC test_util.cc asset_testing.cc surface_checker.cc)
+add_library(meshpress_test_util STATIC test_util.cc asset_testing.cc surface_checker.cc
+  skeleton_corpus.cc)
 target_include_directories(meshpress_test_util PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(meshpress_test_util PRIVATE
   MESHPRESS_SHARED_DIR="${MESHPRESS_SHARED_DIR}"

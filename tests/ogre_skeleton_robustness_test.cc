@@ -13,6 +13,7 @@
 #include "formats/ogre_skeleton/ogre_skeleton.h"
 #include "src/base/byte_io.h"
 #include "src/model/skeleton.h"
+#include "tests/skeleton_corpus.h"
 #include "tests/test_util.h"
 
 namespace meshpress {
@@ -20,11 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace os = formats::ogre_skeleton;
-
-const char* const kFiles[] = {"models/fish.skeleton",        "models/penguin.skeleton",
-                              "models/spine.mesh.skeleton",  "models/robot.skeleton",
-                              "models/ninja.skeleton",       "models/jaiqua.skeleton",
-                              "packs/Sinbad/Sinbad.skeleton"};
 
 // Files up to this size get every prefix and every chunk header corrupted; larger ones a dense
 // sample (see the tests), thinned out further in a sanitizer build, where a read costs about
@@ -50,18 +46,6 @@ std::vector<T> Thin(const std::vector<T>& all, std::size_t n, Keep keep) {
   for (std::size_t i = 0; i < all.size(); ++i)
     if (i % n == 0 || keep(all[i])) some.push_back(all[i]);
   return some;
-}
-
-std::vector<std::uint8_t> Load(const std::string& path) {
-  const fs::path p = testing::CorpusFile("ogre-media", path);
-  if (fs::exists(p)) return testing::ReadBytes(p);
-  const fs::path zip = testing::CorpusFile("ogre-media", "packs/Sinbad.zip");
-  if (path == "packs/Sinbad/Sinbad.skeleton" && fs::exists(zip)) {
-    testing::CommandResult r = testing::Run({"unzip", "-p", zip.string(), "Sinbad.skeleton"});
-    if (r.exit_code == 0 && !r.out.empty()) return {r.out.begin(), r.out.end()};
-  }
-  ADD_FAILURE() << "corpus skeleton missing: " << p;
-  return {};
 }
 
 // Every chunk of a valid little-endian file, found with the test's own walk (Ogre's nesting,
@@ -153,8 +137,8 @@ std::set<std::size_t> PrefixLengths(const std::vector<std::uint8_t>& bytes,
 // into a buffer of its own, so that ASan sees any read past its end.
 void CheckPrefixes(bool ignore_lengths, std::size_t thin_big_files) {
   std::size_t reads = 0, accepted = 0;
-  for (const char* name : kFiles) {
-    std::vector<std::uint8_t> bytes = Load(name);
+  for (const std::string& name : testing::CorpusSkeletonPaths()) {
+    std::vector<std::uint8_t> bytes = testing::ReadCorpusSkeleton(name);
     ASSERT_FALSE(bytes.empty());
     const std::vector<Chunk> chunks = WalkChunks(bytes);
     std::set<std::size_t> valid = {21}, nested;
@@ -203,7 +187,8 @@ void CheckPrefixes(bool ignore_lengths, std::size_t thin_big_files) {
     reads += lens.size();
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("%s: %zu of %zu prefixes in %.2f s\n", name, lens.size(), bytes.size(), secs);
+    std::printf("%s: %zu of %zu prefixes in %.2f s\n", name.c_str(), lens.size(), bytes.size(),
+                secs);
   }
   std::printf("%zu prefix reads, %zu accepted (valid shorter files)\n", reads, accepted);
 }
@@ -251,8 +236,8 @@ void CheckCorruptedHeaders(bool ignore_lengths) {
   {
     std::size_t cases = 0, errors = 0, kept = 0;
     const auto t0 = std::chrono::steady_clock::now();
-    for (const char* name : kFiles) {
-      std::vector<std::uint8_t> bytes = Load(name);
+    for (const std::string& name : testing::CorpusSkeletonPaths()) {
+      std::vector<std::uint8_t> bytes = testing::ReadCorpusSkeleton(name);
       ASSERT_FALSE(bytes.empty());
       std::vector<Chunk> chunks = Sample(bytes, WalkChunks(bytes));
       if (bytes.size() > kSmallFile)

@@ -15,6 +15,7 @@
 
 #include "src/base/byte_io.h"
 #include "src/model/skeleton.h"
+#include "tests/skeleton_corpus.h"
 #include "tests/test_util.h"
 
 namespace meshpress {
@@ -23,117 +24,9 @@ namespace {
 namespace fs = std::filesystem;
 namespace os = formats::ogre_skeleton;
 using model::Skeleton;
+using testing::CorpusSkeleton;
 
 // --- the corpus ------------------------------------------------------------------------------
-
-struct AnimationCounts {
-  const char* name;
-  std::size_t tracks, keyframes;
-};
-
-// ogre-skeleton-format.md 8.1.
-struct CorpusSkeleton {
-  const char* path;  // under corpus/ogre-media
-  std::size_t bytes, bones;
-  std::vector<std::string> roots;
-  std::size_t animations, tracks, keyframes, bone_scales, keyframe_scales;
-  std::vector<AnimationCounts> per_animation;
-};
-
-const std::vector<CorpusSkeleton>& Corpus() {
-  static const std::vector<CorpusSkeleton> kCorpus = {
-      {"models/ninja.skeleton",
-       74585,
-       28,
-       {"Joint1"},
-       20,
-       560,
-       1796,
-       0,
-       0,
-       {{"Attack1", 28, 89},  {"Attack2", 28, 85},   {"Attack3", 28, 80},      {"Backflip", 28, 96},
-        {"Block", 28, 31},    {"Climb", 28, 75},     {"Crouch", 28, 131},      {"Death1", 28, 66},
-        {"Death2", 28, 79},   {"HighJump", 28, 175}, {"Idle1", 28, 113},       {"Idle2", 28, 74},
-        {"Idle3", 28, 81},    {"Jump", 28, 85},      {"JumpNoHeight", 28, 87}, {"Kick", 28, 119},
-        {"SideKick", 28, 88}, {"Spin", 28, 80},      {"Stealth", 28, 64},      {"Walk", 28, 98}}},
-      {"models/robot.skeleton",
-       18984,
-       18,
-       {"Joint1"},
-       5,
-       90,
-       453,
-       0,
-       0,
-       {{"Die", 18, 50},
-        {"Idle", 18, 126},
-        {"Shoot", 18, 90},
-        {"Slump", 18, 25},
-        {"Walk", 18, 162}}},
-      {"models/jaiqua.skeleton",
-       134164,
-       38,
-       {"Jaiqua_Mod"},
-       5,
-       99,
-       3453,
-       0,
-       0,
-       {{"Run", 20, 119},
-        {"Sneak", 20, 1300},
-        {"Stagger", 19, 1349},
-        {"Turn", 20, 520},
-        {"Walk", 20, 165}}},
-      {"models/fish.skeleton", 672, 5, {"Bone01"}, 1, 5, 9, 0, 0, {{"swim", 5, 9}}},
-      {"models/penguin.skeleton",
-       9788,
-       24,
-       {"lower_torso", "left_thigh", "right_thigh"},
-       1,
-       22,
-       215,
-       0,
-       0,
-       {{"amuse", 22, 215}}},
-      {"models/spine.mesh.skeleton", 11737, 3, {"RootBone"}, 1, 3, 303, 1, 0, {{"Walk", 3, 303}}},
-      {"packs/Sinbad/Sinbad.skeleton",
-       369567,
-       69,
-       {"Root"},
-       13,
-       292,
-       9254,
-       0,
-       948,
-       {{"Dance", 61, 2318},
-        {"DrawSwords", 21, 175},
-        {"HandsClosed", 30, 30},
-        {"HandsRelaxed", 8, 8},
-        {"IdleBase", 7, 1377},
-        {"IdleTop", 19, 3382},
-        {"JumpEnd", 28, 167},
-        {"JumpLoop", 27, 660},
-        {"JumpStart", 28, 168},
-        {"RunBase", 12, 187},
-        {"RunTop", 11, 197},
-        {"SliceHorizontal", 20, 292},
-        {"SliceVertical", 20, 293}}},
-  };
-  return kCorpus;
-}
-
-// The corpus holds Sinbad unpacked (packs/Sinbad/); upstream ships it as packs/Sinbad.zip.
-std::vector<std::uint8_t> LoadCorpusSkeleton(const std::string& path) {
-  const fs::path p = testing::CorpusFile("ogre-media", path);
-  if (fs::exists(p)) return testing::ReadBytes(p);
-  const fs::path zip = testing::CorpusFile("ogre-media", "packs/Sinbad.zip");
-  if (path == "packs/Sinbad/Sinbad.skeleton" && fs::exists(zip)) {
-    testing::CommandResult r = testing::Run({"unzip", "-p", zip.string(), "Sinbad.skeleton"});
-    if (r.exit_code == 0 && !r.out.empty()) return {r.out.begin(), r.out.end()};
-  }
-  ADD_FAILURE() << "corpus skeleton missing: " << p << " (../shared/corpus/ogre-media)";
-  return {};
-}
 
 Skeleton ReadOrDie(const std::vector<std::uint8_t>& bytes, Diagnostics& diag,
                    bool ignore_lengths = false) {
@@ -170,7 +63,7 @@ class SkeletonCorpus : public ::testing::TestWithParam<CorpusSkeleton> {};
 
 TEST_P(SkeletonCorpus, CountsEqualTheSpecTable) {
   const CorpusSkeleton& c = GetParam();
-  std::vector<std::uint8_t> bytes = LoadCorpusSkeleton(c.path);
+  std::vector<std::uint8_t> bytes = testing::ReadCorpusSkeleton(c.path);
   ASSERT_FALSE(bytes.empty());
   EXPECT_EQ(bytes.size(), c.bytes);
   Diagnostics diag;
@@ -217,7 +110,7 @@ TEST_P(SkeletonCorpus, CountsEqualTheSpecTable) {
 }
 
 TEST_P(SkeletonCorpus, RewritesByteIdentically) {
-  std::vector<std::uint8_t> bytes = LoadCorpusSkeleton(GetParam().path);
+  std::vector<std::uint8_t> bytes = testing::ReadCorpusSkeleton(GetParam().path);
   ASSERT_FALSE(bytes.empty());
   Diagnostics diag;
   Skeleton s = ReadOrDie(bytes, diag);
@@ -237,7 +130,7 @@ TEST_P(SkeletonCorpus, RewritesByteIdentically) {
 // v1.10 -> v1.80 adds the 8-byte blend-mode chunk (2.2) at offset 21 and changes nothing else;
 // v1.80 -> v1.10 gives the original back.
 TEST_P(SkeletonCorpus, Version180AddsTheBlendModeAndGoesBack) {
-  std::vector<std::uint8_t> bytes = LoadCorpusSkeleton(GetParam().path);
+  std::vector<std::uint8_t> bytes = testing::ReadCorpusSkeleton(GetParam().path);
   ASSERT_FALSE(bytes.empty());
   Diagnostics diag;
   Skeleton s = ReadOrDie(bytes, diag);
@@ -269,7 +162,7 @@ TEST_P(SkeletonCorpus, Version180AddsTheBlendModeAndGoesBack) {
 }
 
 TEST_P(SkeletonCorpus, BigEndianAndBackIsIdentical) {
-  std::vector<std::uint8_t> bytes = LoadCorpusSkeleton(GetParam().path);
+  std::vector<std::uint8_t> bytes = testing::ReadCorpusSkeleton(GetParam().path);
   ASSERT_FALSE(bytes.empty());
   Diagnostics diag;
   Skeleton s = ReadOrDie(bytes, diag);
@@ -310,7 +203,7 @@ std::string OgreXml(const fs::path& skeleton, const testing::TempDir& dir) {
 TEST_P(SkeletonCorpus, OgreXmlConverterReadsEveryVersionAndByteOrderWeWrite) {
   ASSERT_TRUE(testing::HaveProgram("OgreXMLConverter"))
       << "OgreXMLConverter missing: run tools/install-deps.sh";
-  std::vector<std::uint8_t> bytes = LoadCorpusSkeleton(GetParam().path);
+  std::vector<std::uint8_t> bytes = testing::ReadCorpusSkeleton(GetParam().path);
   ASSERT_FALSE(bytes.empty());
   testing::TempDir dir;
   testing::WriteBytes(dir / "original.skeleton", bytes);
@@ -340,7 +233,7 @@ TEST_P(SkeletonCorpus, OgreXmlConverterReadsEveryVersionAndByteOrderWeWrite) {
 TEST_P(SkeletonCorpus, FilesOgreWritesRewriteByteIdentically) {
   ASSERT_TRUE(testing::HaveProgram("OgreXMLConverter"))
       << "OgreXMLConverter missing: run tools/install-deps.sh";
-  std::vector<std::uint8_t> bytes = LoadCorpusSkeleton(GetParam().path);
+  std::vector<std::uint8_t> bytes = testing::ReadCorpusSkeleton(GetParam().path);
   ASSERT_FALSE(bytes.empty());
   testing::TempDir dir;
   testing::WriteBytes(dir / "original.skeleton", bytes);
@@ -382,11 +275,12 @@ std::string Name(const ::testing::TestParamInfo<CorpusSkeleton>& p) {
   std::string n = fs::path(p.param.path).filename().string();
   return n.substr(0, n.find('.'));
 }
-INSTANTIATE_TEST_SUITE_P(All, SkeletonCorpus, ::testing::ValuesIn(Corpus()), Name);
+INSTANTIATE_TEST_SUITE_P(All, SkeletonCorpus, ::testing::ValuesIn(testing::CorpusSkeletons()),
+                         Name);
 
 TEST(SkeletonCorpusFacts, FishRootIsHandleOneAndSinbadTracksAreNotInHandleOrder) {
   Diagnostics diag;
-  Skeleton fish = ReadOrDie(LoadCorpusSkeleton("models/fish.skeleton"), diag);
+  Skeleton fish = ReadOrDie(testing::ReadCorpusSkeleton("models/fish.skeleton"), diag);
   EXPECT_EQ(model::RootBones(fish), std::vector<std::uint16_t>{1});
   ASSERT_EQ(fish.parents.size(), 4u);
   EXPECT_EQ(fish.parents[0].child, 0);
@@ -398,7 +292,7 @@ TEST(SkeletonCorpusFacts, FishRootIsHandleOneAndSinbadTracksAreNotInHandleOrder)
   for (const model::BoneTrack& t : fish.animations[0].tracks) keys.push_back(t.keyframes.size());
   EXPECT_EQ(keys, (std::vector<std::size_t>{1, 1, 3, 3, 1}));
 
-  Skeleton sinbad = ReadOrDie(LoadCorpusSkeleton("packs/Sinbad/Sinbad.skeleton"), diag);
+  Skeleton sinbad = ReadOrDie(testing::ReadCorpusSkeleton("packs/Sinbad/Sinbad.skeleton"), diag);
   ASSERT_FALSE(sinbad.animations.empty());
   const model::SkeletonAnimation& dance = sinbad.animations[0];
   ASSERT_EQ(dance.name, "Dance");
@@ -409,7 +303,7 @@ TEST(SkeletonCorpusFacts, FishRootIsHandleOneAndSinbadTracksAreNotInHandleOrder)
   EXPECT_EQ(dance.tracks[3].bone, 64);
 
   // spine's root bone stores a scale that prints as 1 (3.3).
-  Skeleton spine = ReadOrDie(LoadCorpusSkeleton("models/spine.mesh.skeleton"), diag);
+  Skeleton spine = ReadOrDie(testing::ReadCorpusSkeleton("models/spine.mesh.skeleton"), diag);
   ASSERT_TRUE(spine.bones[0].scale);
   EXPECT_EQ(spine.bones[0].name, "RootBone");
   EXPECT_NE((*spine.bones[0].scale)[0], Float32(1.0f));
@@ -1182,7 +1076,7 @@ TEST(SkeletonApi, VersionNamesChunkNamesAndProbe) {
   EXPECT_EQ(os::Probe(Bytes("<skeleton>")), 0);
   EXPECT_EQ(os::Probe({}), 0);
   Diagnostics diag;
-  EXPECT_EQ(os::Probe(LoadCorpusSkeleton("models/fish.skeleton")), 100);
+  EXPECT_EQ(os::Probe(testing::ReadCorpusSkeleton("models/fish.skeleton")), 100);
 }
 
 }  // namespace

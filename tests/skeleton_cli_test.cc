@@ -11,6 +11,7 @@
 
 #include "formats/ogre_skeleton/ogre_skeleton.h"
 #include "src/model/skeleton.h"
+#include "tests/skeleton_corpus.h"
 #include "tests/test_util.h"
 
 namespace meshpress {
@@ -24,36 +25,6 @@ testing::CommandResult Meshpress(const std::vector<std::string>& args) {
   std::vector<std::string> argv{testing::MeshpressBinary()};
   argv.insert(argv.end(), args.begin(), args.end());
   return Run(argv);
-}
-
-// The skeletons of ../shared/corpus/ogre-media, with the spec's facts (section 8.1).
-struct Expected {
-  const char* path;  // under ogre-media
-  std::size_t bytes, bones;
-  std::vector<std::string> roots;
-  std::size_t animations, tracks, keyframes;
-  std::size_t bone_scales, keyframe_scales;
-};
-
-const std::vector<Expected>& Table() {
-  static const std::vector<Expected> kTable = {
-      {"models/ninja.skeleton", 74585, 28, {"Joint1"}, 20, 560, 1796, 0, 0},
-      {"models/robot.skeleton", 18984, 18, {"Joint1"}, 5, 90, 453, 0, 0},
-      {"models/jaiqua.skeleton", 134164, 38, {"Jaiqua_Mod"}, 5, 99, 3453, 0, 0},
-      {"models/fish.skeleton", 672, 5, {"Bone01"}, 1, 5, 9, 0, 0},
-      {"models/penguin.skeleton",
-       9788,
-       24,
-       {"lower_torso", "left_thigh", "right_thigh"},
-       1,
-       22,
-       215,
-       0,
-       0},
-      {"models/spine.mesh.skeleton", 11737, 3, {"RootBone"}, 1, 3, 303, 1, 0},
-      {"packs/Sinbad/Sinbad.skeleton", 369567, 69, {"Root"}, 13, 292, 9254, 0, 948},
-  };
-  return kTable;
 }
 
 fs::path Media(const std::string& path) { return testing::CorpusFile("ogre-media", path); }
@@ -76,7 +47,7 @@ json InfoJson(const fs::path& file, const std::vector<std::string>& more = {}) {
 
 TEST(SkeletonCli, InfoCountsEqualTheSpecTable) {
   REQUIRE_MEDIA();
-  for (const Expected& e : Table()) {
+  for (const testing::CorpusSkeleton& e : testing::CorpusSkeletons()) {
     SCOPED_TRACE(e.path);
     const fs::path file = Media(e.path);
     EXPECT_EQ(fs::file_size(file), e.bytes);
@@ -98,6 +69,13 @@ TEST(SkeletonCli, InfoCountsEqualTheSpecTable) {
       keyframes += a["keyframes"].get<std::size_t>();
       scales += a["keyframe_scales"].get<std::size_t>();
     }
+    ASSERT_EQ(j["animations"].size(), e.per_animation.size());
+    for (std::size_t i = 0; i < e.per_animation.size(); ++i) {
+      const json& a = j["animations"][i];
+      EXPECT_EQ(a["name"], e.per_animation[i].name);
+      EXPECT_EQ(a["tracks"], e.per_animation[i].tracks);
+      EXPECT_EQ(a["keyframes"], e.per_animation[i].keyframes);
+    }
     EXPECT_EQ(tracks, e.tracks);
     EXPECT_EQ(keyframes, e.keyframes);
     EXPECT_EQ(scales, e.keyframe_scales);
@@ -105,25 +83,21 @@ TEST(SkeletonCli, InfoCountsEqualTheSpecTable) {
   }
 }
 
-// Named animations of section 8.1: tracks/keys and the lengths that matter.
-TEST(SkeletonCli, InfoAnimationsEqualTheSpecList) {
+// The animation lengths section 8.1 names (the counts are the table's, checked above).
+TEST(SkeletonCli, InfoAnimationLengthsEqualTheSpecList) {
   REQUIRE_MEDIA();
   struct Anim {
     const char* file;
     const char* name;
-    std::size_t tracks, keyframes;
-    double length;  // < 0: not checked
+    double length;
   };
   const Anim kAnims[] = {
-      {"models/ninja.skeleton", "Attack2", 28, 85, 1.16667},
-      {"models/ninja.skeleton", "HighJump", 28, 175, -1},
-      {"models/ninja.skeleton", "Stealth", 28, 64, 1.25},
-      {"models/robot.skeleton", "Slump", 18, 25, 0.75},
-      {"models/jaiqua.skeleton", "Stagger", 19, 1349, -1},
-      {"models/fish.skeleton", "swim", 5, 9, 2},
-      {"models/penguin.skeleton", "amuse", 22, 215, 6.66667},
-      {"packs/Sinbad/Sinbad.skeleton", "Dance", 61, 2318, -1},
-      {"packs/Sinbad/Sinbad.skeleton", "HandsClosed", 30, 30, 0},
+      {"models/ninja.skeleton", "Attack2", 1.16667},
+      {"models/ninja.skeleton", "Stealth", 1.25},
+      {"models/robot.skeleton", "Slump", 0.75},
+      {"models/fish.skeleton", "swim", 2},
+      {"models/penguin.skeleton", "amuse", 6.66667},
+      {"packs/Sinbad/Sinbad.skeleton", "HandsClosed", 0},
   };
   for (const Anim& a : kAnims) {
     SCOPED_TRACE(std::string(a.file) + " " + a.name);
@@ -132,11 +106,7 @@ TEST(SkeletonCli, InfoAnimationsEqualTheSpecList) {
     for (const json& x : j["animations"])
       if (x["name"] == a.name) found = &x;
     ASSERT_NE(found, nullptr);
-    EXPECT_EQ((*found)["tracks"], a.tracks);
-    EXPECT_EQ((*found)["keyframes"], a.keyframes);
-    if (a.length >= 0) {
-      EXPECT_NEAR((*found)["length"].get<double>(), a.length, 1e-5);
-    }
+    EXPECT_NEAR((*found)["length"].get<double>(), a.length, 1e-5);
   }
 }
 

@@ -18,6 +18,7 @@
 #include "src/base/status.h"
 #include "src/model/skeleton.h"
 #include "src/model/skeleton_pose.h"
+#include "tests/skeleton_corpus.h"
 #include "tests/test_util.h"
 
 namespace meshpress::diff {
@@ -260,22 +261,15 @@ TEST(SkeletonDiff, NanOnBothSidesIsNoDeviation) {
 
 // --- the corpus ------------------------------------------------------------------------------
 
-const char* const kCorpusSkeletons[] = {"models/fish.skeleton",        "models/jaiqua.skeleton",
-                                        "models/ninja.skeleton",       "models/penguin.skeleton",
-                                        "models/robot.skeleton",       "models/spine.mesh.skeleton",
-                                        "packs/Sinbad/Sinbad.skeleton"};
-
 Skeleton ReadCorpus(const std::string& name) {
-  const auto path = testing::CorpusFile("ogre-media", name);
-  EXPECT_TRUE(std::filesystem::exists(path)) << "corpus file missing: " << path;
   Diagnostics diag;
-  Result<Skeleton> r = formats::ogre_skeleton::Read(testing::ReadBytes(path), diag);
+  Result<Skeleton> r = formats::ogre_skeleton::Read(testing::ReadCorpusSkeleton(name), diag);
   EXPECT_TRUE(r.ok()) << name << ": " << r.status().ToString();
   return r.ok() ? std::move(r).value() : Skeleton{};
 }
 
 TEST(SkeletonDiffCorpus, EverySkeletonAgainstItselfAndItsOtherVersionAndByteOrder) {
-  for (const char* name : kCorpusSkeletons) {
+  for (const std::string& name : testing::CorpusSkeletonPaths()) {
     SCOPED_TRACE(name);
     const Skeleton a = ReadCorpus(name);
     ASSERT_FALSE(a.bones.empty());

@@ -21,6 +21,7 @@
 #include "src/base/diagnostics.h"
 #include "src/base/status.h"
 #include "src/model/skeleton.h"
+#include "tests/skeleton_corpus.h"
 #include "tests/test_util.h"
 
 namespace meshpress::model {
@@ -250,11 +251,7 @@ TEST_P(CorpusPose, EveryAnimationAtEverySampleTimeIsOgres) {
   ::testing::Test::RecordProperty("rotation", std::to_string(m.rotation));
 }
 
-INSTANTIATE_TEST_SUITE_P(Ogre, CorpusPose,
-                         ::testing::Values("models/fish.skeleton", "models/jaiqua.skeleton",
-                                           "models/ninja.skeleton", "models/penguin.skeleton",
-                                           "models/robot.skeleton", "models/spine.mesh.skeleton",
-                                           "packs/Sinbad/Sinbad.skeleton"),
+INSTANTIATE_TEST_SUITE_P(Ogre, CorpusPose, ::testing::ValuesIn(testing::CorpusSkeletonPaths()),
                          [](const ::testing::TestParamInfo<std::string>& param) {
                            std::string n = std::filesystem::path(param.param).filename().string();
                            n = n.substr(0, n.find('.'));

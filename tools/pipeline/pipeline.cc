@@ -29,6 +29,14 @@ Status WritePng(const std::string& path, const diff::Image& img) {
   return WriteFileAtomic(path, png);
 }
 
+// The load step of info and convert: a skeleton file is their input too, and a mesh's linked
+// skeleton is read (for LinkOf).
+LoadRequest WithSkeletons(LoadRequest input) {
+  input.accept_skeleton = true;
+  input.read_skeleton = true;
+  return input;
+}
+
 }  // namespace
 
 bool Outcome::Check(Status s, Step at) {
@@ -68,15 +76,9 @@ std::optional<SkeletonLink> LinkOf(const model::Bundle& bundle) {
   const model::Reference* r = bundle.Find(model::ReferenceKind::kSkeleton);
   if (r == nullptr || bundle.meshes.empty()) return std::nullopt;
   SkeletonLink link;
-  link.name = r->name;
-  link.found = r->path.has_value();
-  if (r->path) link.path = *r->path;
-  link.resolution = r->resolution;
-  link.from_caller = r->from_caller;
-  link.error = r->load_error;
+  link.reference = *r;
   if (r->loaded) {
     const model::Skeleton& skeleton = bundle.skeletons[*r->loaded].skeleton;
-    link.read = true;
     link.bones = skeleton.bones.size();
     link.check = model::CheckBoneLink(bundle.meshes[r->mesh].asset, skeleton);
   }
@@ -84,18 +86,18 @@ std::optional<SkeletonLink> LinkOf(const model::Bundle& bundle) {
 }
 
 std::string Describe(const SkeletonLink& link) {
-  const std::string file = link.path.filename().string();
-  std::string s = link.from_caller ? "skeleton '" + link.path.string() + "' (given)"
-                                   : "skeleton '" + link.name + "'";
-  if (!link.found) return s + " not found next to the mesh: the mesh will not be animated";
-  if (!link.from_caller) {
+  const model::Reference& r = link.reference;
+  std::string s =
+      r.from_caller ? "skeleton '" + r.path->string() + "' (given)" : "skeleton '" + r.name + "'";
+  if (!link.found()) return s + " not found next to the mesh: the mesh will not be animated";
+  if (!r.from_caller) {
     s += " found";
-    if (link.resolution.letter_case) s += " by letter case";
-    if (link.resolution.backslashes) s += " with '\\' read as '/'";
-    if (link.resolution.base_name) s += " by its base name";
-    s += " (" + link.path.string() + ")";
+    if (r.resolution.letter_case) s += " by letter case";
+    if (r.resolution.backslashes) s += " with '\\' read as '/'";
+    if (r.resolution.base_name) s += " by its base name";
+    s += " (" + r.path->string() + ")";
   }
-  if (!link.read) return s + ", but it cannot be read: " + link.error;
+  if (!link.read()) return s + ", but it cannot be read: " + r.load_error;
   s += ", " + std::to_string(link.bones) + " bones; ";
   const model::BoneLinkCheck& c = link.check;
   if (c.unknown_assignments == 0) {
@@ -119,10 +121,7 @@ std::string Describe(const SkeletonLink& link) {
 
 InfoResult Info(const InfoRequest& request) {
   InfoResult r;
-  LoadRequest input = request.input;
-  input.accept_skeleton = true;
-  input.read_skeleton = true;
-  Result<model::Bundle> bundle = Load(input, r.outcome.diagnostics);
+  Result<model::Bundle> bundle = Load(WithSkeletons(request.input), r.outcome.diagnostics);
   if (!r.outcome.Check(bundle.status(), Step::kLoad)) return r;
   r.bundle = std::move(bundle).value();
   r.link = LinkOf(r.bundle);
@@ -135,10 +134,7 @@ InfoResult Info(const InfoRequest& request) {
 ConvertResult Convert(const ConvertRequest& request) {
   ConvertResult r;
   Diagnostics& diag = r.outcome.diagnostics;
-  LoadRequest input = request.input;
-  input.accept_skeleton = true;
-  input.read_skeleton = true;
-  Result<model::Bundle> bundle = Load(input, diag);
+  Result<model::Bundle> bundle = Load(WithSkeletons(request.input), diag);
   if (!r.outcome.Check(bundle.status(), Step::kLoad)) return r;
   if (bundle->meshes.empty()) {
     r.outcome.Check(Save(bundle->skeletons[0].skeleton, request.output, diag), Step::kSave);

@@ -35,16 +35,14 @@ struct Outcome {
 
 // How the skeleton link of a mesh resolved, and how its bone assignments fit the skeleton.
 struct SkeletonLink {
-  std::string name;    // as the mesh names it ("" when only the caller named a file)
-  bool found = false;  // a file: resolved, or given by the caller
-  std::filesystem::path path;
-  model::Resolution resolution;
-  bool from_caller = false;
-  bool read = false;  // the file was read (else `error`, when found)
-  std::string error;
-  std::size_t bones = 0;
+  // The bundle's skeleton reference: the name as the mesh gives it ("" when only the caller
+  // named a file), the file it resolved to and how, the read error of a found file.
+  model::Reference reference;
+  std::size_t bones = 0;       // when read
   model::BoneLinkCheck check;  // when read
-  bool ok() const { return read && check.ok(); }
+  bool found() const { return reference.path.has_value(); }
+  bool read() const { return reference.loaded.has_value(); }
+  bool ok() const { return read() && check.ok(); }
 };
 // The link of mesh 0 of `bundle`, or none when it links no skeleton.
 std::optional<SkeletonLink> LinkOf(const model::Bundle& bundle);

@@ -225,16 +225,17 @@ std::string InfoJson(const std::string& path, const model::Asset& a,
   if (a.skeleton) j.String("skeleton", *a.skeleton);
   if (link) {
     j.BeginObject("skeleton_link");
-    j.String("name", link->name);
-    j.Bool("found", link->found);
-    if (link->found) j.String("path", link->path.string());
-    j.Bool("given", link->from_caller);
-    j.Bool("letter_case", link->resolution.letter_case);
-    j.Bool("backslashes", link->resolution.backslashes);
-    j.Bool("base_name", link->resolution.base_name);
-    j.Bool("read", link->read);
-    if (!link->error.empty()) j.String("error", link->error);
-    if (link->read) {
+    const model::Reference& r = link->reference;
+    j.String("name", r.name);
+    j.Bool("found", link->found());
+    if (r.path) j.String("path", r.path->string());
+    j.Bool("given", r.from_caller);
+    j.Bool("letter_case", r.resolution.letter_case);
+    j.Bool("backslashes", r.resolution.backslashes);
+    j.Bool("base_name", r.resolution.base_name);
+    j.Bool("read", link->read());
+    if (!r.load_error.empty()) j.String("error", r.load_error);
+    if (link->read()) {
       const model::BoneLinkCheck& c = link->check;
       j.UInt("bones", link->bones);
       j.UInt("assignments", c.assignments);
