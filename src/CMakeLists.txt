@@ -5,6 +5,7 @@ meshpress_layer(base FOLDERS src/base
     base/byte_io.cc
     base/file_io.cc
     base/json.cc
+    base/page_buffer.cc
     base/status.cc)
 target_link_libraries(meshpress_base PUBLIC Threads::Threads)
 

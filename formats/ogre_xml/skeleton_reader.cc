@@ -519,6 +519,10 @@ Status SkeletonXmlReader<Node>::ReadAnimations(Node animations) {
       RETURN_IF_ERROR(Length(t, track.declared_length));
       Node keys = t.FirstChild("keyframes");
       if (!keys) continue;
+      std::size_t count = 0;  // reserved: growing costs fresh memory, i.e. page faults
+      for (Node k = keys.FirstChild("keyframe"); k; k = k.Next("keyframe")) ++count;
+      track.keyframes.reserve(count);
+      lines.reserve(count);
       for (Node k = keys.FirstChild("keyframe"); k; k = k.Next("keyframe")) {
         lines.push_back(Line(k));
         RETURN_IF_ERROR(ReadKeyframe(k, track.keyframes.emplace_back()));

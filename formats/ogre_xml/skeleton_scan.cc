@@ -134,17 +134,20 @@ bool DecodeValue(const char* p, const char* end, std::string& out) {
 }  // namespace
 
 bool XmlScan::Scan(std::span<const std::uint8_t> bytes) {
-  elements_.clear();
-  attrs_.clear();
   decoded_.clear();
   // 32-bit offsets; tinyxml2 counts lines in an int. An empty document is tinyxml2's error.
   if (bytes.empty() || bytes.size() >= 0x7FFFFFFFu) return false;
   const char* const s = reinterpret_cast<const char*>(bytes.data());
   const char* const end = s + bytes.size();
   doc_ = s;
-  // Every element has a '<', every attribute a '=': no reallocation while scanning.
-  elements_.reserve(CountByte(s, end, '<'));
-  attrs_.reserve(CountByte(s, end, '='));
+  // Every element has a '<', every attribute a '=': room for all of them, in one block.
+  const std::size_t element_room = CountByte(s, end, '<');
+  const std::size_t attr_room = CountByte(s, end, '=');
+  static_assert(sizeof(Element) % alignof(Attribute) == 0);
+  table_ = PageBuffer(element_room * sizeof(Element) + attr_room * sizeof(Attribute));
+  elements_.Place(static_cast<Element*>(table_.data()), element_room);
+  attrs_.Place(reinterpret_cast<Attribute*>(static_cast<Element*>(table_.data()) + element_room),
+               attr_room);
 
   const char* p = s;
   if (bytes.size() >= 3 && std::memcmp(p, "\xEF\xBB\xBF", 3) == 0) p += 3;
@@ -216,6 +219,7 @@ bool XmlScan::Scan(std::span<const std::uint8_t> bytes) {
     for (++q; q < end && Is(*q, kNameChar); ++q) {
     }
     if (q - name > 0xFF) return false;
+    if (elements_.full()) return false;  // cannot happen: each has its '<'
     const auto index = static_cast<std::uint32_t>(elements_.size());
     elements_.push_back({offset(name), line, static_cast<std::uint32_t>(attrs_.size()), 0,
                          static_cast<std::uint16_t>(q - name), 0});
@@ -270,6 +274,7 @@ bool XmlScan::Scan(std::span<const std::uint8_t> bytes) {
       const std::string_view attr_name(attr, attr_len);
       for (std::size_t a = first_attr; a < attrs_.size(); ++a)
         if (AttrName(static_cast<std::uint32_t>(a)) == attr_name) return false;
+      if (attrs_.full()) return false;  // cannot happen: each has its '='
       Attribute a{offset(attr), offset(value), 0};
       std::size_t len = static_cast<std::size_t>(q - value);
       if (special) {

@@ -19,10 +19,13 @@
 
 #include <cstdint>
 #include <cstring>
+#include <new>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "src/base/page_buffer.h"
 
 namespace meshpress::formats::ogre_xml {
 
@@ -85,9 +88,33 @@ class XmlScan {
   }
 
  private:
+  // An array of plain records with a fixed capacity, inside table_.
+  template <typename T>
+  class Array {
+   public:
+    void Place(T* at, std::size_t capacity) {
+      data_ = at;
+      size_ = 0;
+      capacity_ = capacity;
+    }
+    std::size_t size() const { return size_; }
+    bool full() const { return size_ == capacity_; }
+    void push_back(const T& v) { new (data_ + size_++) T(v); }  // callers check full() first
+    T& operator[](std::size_t i) { return data_[i]; }
+    const T& operator[](std::size_t i) const { return data_[i]; }
+
+   private:
+    T* data_ = nullptr;
+    std::size_t size_ = 0;
+    std::size_t capacity_ = 0;
+  };
+
   const char* doc_ = nullptr;
-  std::vector<Element> elements_;
-  std::vector<Attribute> attrs_;
+  // Both arrays in one block, sized from the document up front: the tree of a 1 MB document
+  // is about 0.7 MB of fresh memory, which a PageBuffer maps in one huge page.
+  PageBuffer table_;
+  Array<Element> elements_;
+  Array<Attribute> attrs_;
   std::string decoded_;  // values with references or line breaks, as tinyxml2 gives them
 };
 
