@@ -26,6 +26,13 @@ if(MESHPRESS_TESTS AND NOT MESHPRESS_TOOLS)
   message(FATAL_ERROR "MESHPRESS_TESTS needs MESHPRESS_TOOLS: the tests run the tool")
 endif()
 
+# CMAKE_INSTALL_LIBDIR also lays out the build tree (formats/: the web plug-in module).
+include(GNUInstallDirs)
+# The web plug-in module's folder, under the build tree and the install prefix alike.
+set(meshpress_web_dir "${CMAKE_INSTALL_LIBDIR}/meshpress")
+# What the module's loader and the module check that they share (formats/web_plugin.h).
+set(meshpress_build_key
+  "${PROJECT_VERSION}/${CMAKE_BUILD_TYPE}/sanitize=${MESHPRESS_SANITIZE}/fuzz=${MESHPRESS_FUZZ}")
 include(cmake/warnings.cmake)
 include(cmake/dependencies.cmake)
 include(cmake/layers.cmake)

@@ -11,6 +11,9 @@ set(meshpress_cmake_dir "${CMAKE_INSTALL_LIBDIR}/cmake/meshpress")
 install(TARGETS ${meshpress_layers} meshpress_all EXPORT meshpressTargets
   ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   FILE_SET HEADERS DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/meshpress")
+# The web plug-in module, where the loader looks (formats/web_plugin.h): every program that
+# uses meshpress::formats for .drc/.glb loads it, so it is installed with the libraries.
+install(TARGETS meshpress_web LIBRARY DESTINATION "${meshpress_web_dir}")
 if(MESHPRESS_TOOLS)
   install(TARGETS meshpress RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 endif()

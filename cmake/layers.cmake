@@ -29,6 +29,11 @@ function(meshpress_layer name)
   target_sources(${target} PUBLIC
     FILE_SET HEADERS BASE_DIRS "${PROJECT_SOURCE_DIR}" FILES ${headers})
   target_compile_features(${target} PUBLIC cxx_std_20)
+  # Position-independent: the web plug-in module (formats/web_plugin.h) links the layers it
+  # needs into a shared object. Without semantic interposition, -fPIC code inlines and calls
+  # directly as -fPIE code does.
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(${target} PRIVATE -fno-semantic-interposition)
 
   list(TRANSFORM ARG_DEPENDS PREPEND meshpress:: OUTPUT_VARIABLE deps)
   target_link_libraries(${target} PUBLIC ${deps}

@@ -22,16 +22,51 @@ meshpress_layer(formats FOLDERS formats DEPENDS model base
     max3ds/reader.cc
     max3ds/smoothing.cc
     max3ds/writer.cc
-    draco/draco_mesh.cc
-    drc/drc.cc
-    gltf/glb.cc
-    gltf/glb_check.cc)
+    draco/error_bound.cc
+    drc/probe.cc
+    gltf/probe.cc
+    web_plugin_loader.cc)
 
-# Ogre XML: tinyxml2 and fast_float. Web (.drc, .glb): Debian's shared libdraco, whose glTF
-# headers include Eigen and tinygltf; the glTF JSON through nlohmann_json. The header-only
-# ones are needed only to compile this library, not to link its users.
-target_link_libraries(meshpress_formats PRIVATE tinyxml2::tinyxml2 draco::draco
-  $<BUILD_INTERFACE:FastFloat::fast_float> $<BUILD_INTERFACE:Eigen3::Eigen>
-  $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+# Ogre XML: tinyxml2 and fast_float (header-only: needed only to compile this library, not
+# to link its users). The web formats' read and write are in the plug-in module below, which
+# web_plugin_loader.cc opens with dlopen.
+target_link_libraries(meshpress_formats PRIVATE tinyxml2::tinyxml2 ${CMAKE_DL_LIBS}
+  $<BUILD_INTERFACE:FastFloat::fast_float>)
+
+# The web plug-ins (.drc, .glb) on Debian's shared libdraco, whose glTF headers include
+# Eigen and tinygltf; the glTF JSON through nlohmann_json. A static library of their own, for
+# the module and for the tests, fuzzers and benchmarks that call them directly. Position-
+# independent, like the layers under it, because the module is a shared object.
+add_library(meshpress_formats_web STATIC
+  draco/draco_mesh.cc
+  drc/drc.cc
+  gltf/glb.cc
+  gltf/glb_check.cc)
+add_library(meshpress::formats_web ALIAS meshpress_formats_web)
+target_link_libraries(meshpress_formats_web PUBLIC meshpress::formats draco::draco
+  PRIVATE meshpress::warnings meshpress::sanitize Eigen3::Eigen nlohmann_json::nlohmann_json)
+set_target_properties(meshpress_formats_web PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# meshpress_web.so, the module (web_plugin.h): the web plug-ins with their own copies of the
+# model and base layers, every symbol hidden but the entry point, so that nothing in it
+# interposes on the program that loads it. Built where the loader's first rule finds it
+# from the build tree's programs (build/tools, build/tests: ../<libdir>/meshpress/).
+add_library(meshpress_web MODULE web_plugin.cc)
+target_link_libraries(meshpress_web PRIVATE meshpress_formats_web meshpress::warnings
+  meshpress::sanitize)
+# -z defs: every symbol resolved at link time (clang's fuzzer runtime is the executables'
+# own, so not there).
+target_link_options(meshpress_web PRIVATE -Wl,--exclude-libs,ALL
+  $<$<NOT:$<BOOL:${MESHPRESS_FUZZ}>>:-Wl,-z,defs>)
+set_target_properties(meshpress_web PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${meshpress_web_dir}")
+
+# The loader and the module agree on the build (web_plugin.h, AbiKey).
+foreach(target meshpress_formats meshpress_formats_web meshpress_web)
+  target_compile_definitions(${target} PRIVATE MESHPRESS_BUILD_KEY="${meshpress_build_key}"
+    MESHPRESS_VERSION_STRING="${PROJECT_VERSION}")
+endforeach()
 target_compile_definitions(meshpress_formats PRIVATE
-  MESHPRESS_VERSION_STRING="${PROJECT_VERSION}")
+  MESHPRESS_WEB_PLUGIN_RELATIVE="${meshpress_web_dir}/meshpress_web.so"
+  MESHPRESS_WEB_PLUGIN_BUILD="$<TARGET_FILE:meshpress_web>"
+  MESHPRESS_WEB_PLUGIN_INSTALLED="${CMAKE_INSTALL_FULL_LIBDIR}/meshpress/meshpress_web.so")

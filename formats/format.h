@@ -11,6 +11,7 @@
 
 #include "src/base/byte_io.h"
 #include "src/base/diagnostics.h"
+#include "src/base/output.h"
 #include "src/base/status.h"
 #include "src/model/asset.h"
 #include "src/model/skeleton.h"
@@ -45,19 +46,26 @@ struct Format {
   int (*probe)(std::span<const std::uint8_t> head);
   Result<model::Asset> (*read)(std::span<const std::uint8_t> bytes, Diagnostics& diag,
                                const ReadOptions& options);
-  // nullptr when the format cannot be written.
-  Result<std::vector<std::uint8_t>> (*write)(const model::Asset& asset, const WriteOptions& options,
-                                             Diagnostics& diag);
+  // Writes the file into `out` as it is made (a text format a buffer at a time, so that a
+  // document never sits whole in memory). nullptr when the format cannot be written.
+  Status (*write)(const model::Asset& asset, const WriteOptions& options, Diagnostics& diag,
+                  ByteOutput& out);
   // The options `write` refuses (kUnsupported), without an asset: a caller can reject them
   // before any work (`write` checks them too). nullptr when the format cannot be written.
   Status (*check_write)(const WriteOptions& options);
   // Skeleton formats (.skeleton, .skeleton.xml); `read` and `write` are then nullptr.
   Result<model::Skeleton> (*read_skeleton)(std::span<const std::uint8_t> bytes, Diagnostics& diag,
                                            const ReadOptions& options) = nullptr;
-  Result<std::vector<std::uint8_t>> (*write_skeleton)(const model::Skeleton& skeleton,
-                                                      const WriteOptions& options,
-                                                      Diagnostics& diag) = nullptr;
+  Status (*write_skeleton)(const model::Skeleton& skeleton, const WriteOptions& options,
+                           Diagnostics& diag, ByteOutput& out) = nullptr;
   bool is_skeleton() const { return read_skeleton != nullptr; }
 };
+
+// The whole file in memory (format.write or format.write_skeleton into a VectorOutput).
+Result<std::vector<std::uint8_t>> WriteToMemory(const Format& format, const model::Asset& asset,
+                                                const WriteOptions& options, Diagnostics& diag);
+Result<std::vector<std::uint8_t>> WriteToMemory(const Format& format,
+                                                const model::Skeleton& skeleton,
+                                                const WriteOptions& options, Diagnostics& diag);
 
 }  // namespace meshpress::formats

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Built-in plug-ins. No static self-registration: this list is the registry.
+// Built-in plug-ins. No static self-registration: this list is the registry. The web formats
+// read and write through the plug-in module (web_plugin.h), loaded on first use.
 #include "formats/registry.h"
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include "formats/ogre_binary/versions.h"
 #include "formats/ogre_skeleton/ogre_skeleton.h"
 #include "formats/ogre_xml/ogre_xml.h"
+#include "formats/web_plugin.h"
 
 namespace meshpress::formats {
 namespace {
@@ -32,14 +34,14 @@ Status CheckOgreBinary(const WriteOptions& options) {
   return Status();
 }
 
-Result<std::vector<std::uint8_t>> WriteOgreBinary(const model::Asset& asset,
-                                                  const WriteOptions& options, Diagnostics& diag) {
+Status WriteOgreBinary(const model::Asset& asset, const WriteOptions& options, Diagnostics& diag,
+                       ByteOutput& out) {
   RETURN_IF_ERROR(CheckOgreBinary(options));
   ogre_binary::WriteOptions o;
   if (!options.version.empty())
     o.version = std::string(ogre_binary::FindVersionByName(options.version)->header);
   o.byte_order = options.byte_order;
-  return ogre_binary::Write(asset, o, diag);
+  return WriteResult(ogre_binary::Write(asset, o, diag), out);
 }
 
 // Formats with one version and byte order: the options that choose them are refused.
@@ -64,10 +66,10 @@ Status CheckOgreXml(const WriteOptions& options) {
   return Status();
 }
 
-Result<std::vector<std::uint8_t>> WriteOgreXml(const model::Asset& asset,
-                                               const WriteOptions& options, Diagnostics& diag) {
+Status WriteOgreXml(const model::Asset& asset, const WriteOptions& options, Diagnostics& diag,
+                    ByteOutput& out) {
   RETURN_IF_ERROR(CheckOgreXml(options));
-  return ogre_xml::Write(asset, diag);
+  return ogre_xml::Write(asset, diag, out);
 }
 
 Result<model::Skeleton> ReadOgreSkeleton(std::span<const std::uint8_t> bytes, Diagnostics& diag,
@@ -85,14 +87,13 @@ Status CheckOgreSkeleton(const WriteOptions& options) {
   return Status();
 }
 
-Result<std::vector<std::uint8_t>> WriteOgreSkeleton(const model::Skeleton& skeleton,
-                                                    const WriteOptions& options,
-                                                    Diagnostics& diag) {
+Status WriteOgreSkeleton(const model::Skeleton& skeleton, const WriteOptions& options,
+                         Diagnostics& diag, ByteOutput& out) {
   RETURN_IF_ERROR(CheckOgreSkeleton(options));
   ogre_skeleton::WriteOptions o;
   if (!options.version.empty()) o.version = ogre_skeleton::FindVersionByName(options.version);
   o.byte_order = options.byte_order;
-  return ogre_skeleton::Write(skeleton, o, diag);
+  return WriteResult(ogre_skeleton::Write(skeleton, o, diag), out);
 }
 
 Result<model::Skeleton> ReadOgreSkeletonXml(std::span<const std::uint8_t> bytes, Diagnostics& diag,
@@ -104,11 +105,10 @@ Status CheckOgreSkeletonXml(const WriteOptions& options) {
   return RejectBinaryOptions(options, ".skeleton.xml (they are for binary .skeleton output)");
 }
 
-Result<std::vector<std::uint8_t>> WriteOgreSkeletonXml(const model::Skeleton& skeleton,
-                                                       const WriteOptions& options,
-                                                       Diagnostics& diag) {
+Status WriteOgreSkeletonXml(const model::Skeleton& skeleton, const WriteOptions& options,
+                            Diagnostics& diag, ByteOutput& out) {
   RETURN_IF_ERROR(CheckOgreSkeletonXml(options));
-  return ogre_xml::WriteSkeleton(skeleton, diag);
+  return ogre_xml::WriteSkeleton(skeleton, diag, out);
 }
 
 Result<model::Asset> ReadMax3ds(std::span<const std::uint8_t> bytes, Diagnostics& diag,
@@ -125,24 +125,18 @@ Status CheckMax3ds(const WriteOptions& options) {
   return Status();
 }
 
-Result<std::vector<std::uint8_t>> WriteMax3ds(const model::Asset& asset,
-                                              const WriteOptions& options, Diagnostics& diag) {
+Status WriteMax3ds(const model::Asset& asset, const WriteOptions& options, Diagnostics& diag,
+                   ByteOutput& out) {
   RETURN_IF_ERROR(CheckMax3ds(options));
   max3ds::WriteOptions o;
   o.axis_conversion = options.axis_conversion;
-  return max3ds::Write(asset, o, diag);
-}
-
-draco_io::WebWriteOptions WebOptions(const WriteOptions& options) {
-  draco_io::WebWriteOptions o;
-  o.compress = options.draco;
-  o.max_error = options.max_error;
-  return o;
+  return WriteResult(max3ds::Write(asset, o, diag), out);
 }
 
 Result<model::Asset> ReadDrc(std::span<const std::uint8_t> bytes, Diagnostics& diag,
                              const ReadOptions&) {
-  return drc::Read(bytes, diag);
+  ASSIGN_OR_RETURN(const web::Plugin* web, web::Load());
+  return web->read_drc(bytes, diag);
 }
 
 Status CheckDrc(const WriteOptions& options) {
@@ -153,23 +147,26 @@ Status CheckDrc(const WriteOptions& options) {
   return Status();
 }
 
-Result<std::vector<std::uint8_t>> WriteDrc(const model::Asset& asset, const WriteOptions& options,
-                                           Diagnostics& diag) {
+Status WriteDrc(const model::Asset& asset, const WriteOptions& options, Diagnostics& diag,
+                ByteOutput& out) {
   RETURN_IF_ERROR(CheckDrc(options));
-  return drc::Write(asset, WebOptions(options), diag);
+  ASSIGN_OR_RETURN(const web::Plugin* web, web::Load());
+  return web->write_drc(asset, options, diag, out);
 }
 
 Result<model::Asset> ReadGlb(std::span<const std::uint8_t> bytes, Diagnostics& diag,
                              const ReadOptions&) {
-  return gltf::Read(bytes, diag);
+  ASSIGN_OR_RETURN(const web::Plugin* web, web::Load());
+  return web->read_glb(bytes, diag);
 }
 
 Status CheckGlb(const WriteOptions& options) { return RejectBinaryOptions(options, ".glb"); }
 
-Result<std::vector<std::uint8_t>> WriteGlb(const model::Asset& asset, const WriteOptions& options,
-                                           Diagnostics& diag) {
+Status WriteGlb(const model::Asset& asset, const WriteOptions& options, Diagnostics& diag,
+                ByteOutput& out) {
   RETURN_IF_ERROR(CheckGlb(options));
-  return gltf::Write(asset, WebOptions(options), diag);
+  ASSIGN_OR_RETURN(const web::Plugin* web, web::Load());
+  return web->write_glb(asset, options, diag, out);
 }
 
 const std::vector<Format>& Registry() {
@@ -218,6 +215,25 @@ std::string Lower(std::string s) {
 }  // namespace
 
 std::span<const Format> AllFormats() { return Registry(); }
+
+Result<std::vector<std::uint8_t>> WriteToMemory(const Format& format, const model::Asset& asset,
+                                                const WriteOptions& options, Diagnostics& diag) {
+  if (format.write == nullptr)
+    return Status(ErrorCode::kUnsupported, std::string(format.id) + " cannot be written");
+  VectorOutput out;
+  RETURN_IF_ERROR(format.write(asset, options, diag, out));
+  return std::move(out.bytes);
+}
+
+Result<std::vector<std::uint8_t>> WriteToMemory(const Format& format,
+                                                const model::Skeleton& skeleton,
+                                                const WriteOptions& options, Diagnostics& diag) {
+  if (format.write_skeleton == nullptr)
+    return Status(ErrorCode::kUnsupported, std::string(format.id) + " cannot write a skeleton");
+  VectorOutput out;
+  RETURN_IF_ERROR(format.write_skeleton(skeleton, options, diag, out));
+  return std::move(out.bytes);
+}
 
 const Format* FindFormatById(std::string_view id) {
   for (const Format& f : Registry())

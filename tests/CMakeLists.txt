@@ -40,10 +40,12 @@ function(meshpress_test name)
   endif()
   target_link_libraries(${name} PRIVATE meshpress_test_util meshpress::warnings
     meshpress::sanitize GTest::gtest)
+  # The registry loads the web plug-in module from the build tree (formats/web_plugin.h).
+  add_dependencies(${name} meshpress_web)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900 COST ${ARG_COST})
 endfunction()
 
-meshpress_test(unit_tests NO_CORPUS vertex_format_test.cc scratch_test.cc)
+meshpress_test(unit_tests NO_CORPUS vertex_format_test.cc scratch_test.cc output_test.cc)
 meshpress_test(model_tests NO_CORPUS model_test.cc)
 meshpress_test(ogre_binary_tests ogre_binary_corpus_test.cc ogre_binary_robustness_test.cc
   ogre_binary_legacy_test.cc)
@@ -109,10 +111,18 @@ if(TARGET ogre_skeleton_oracle)
 endif()
 meshpress_test(optimizer_tests COST 30 optimizer_test.cc optimizer_corpus_test.cc)
 target_link_libraries(optimizer_tests PRIVATE meshpress_samples meshpress::pipeline)
+# The web plug-in module: loaded only when needed, by its build's key (formats/web_plugin.h).
+meshpress_test(web_plugin_tests NO_CORPUS web_plugin_test.cc)
+target_link_libraries(web_plugin_tests PRIVATE meshpress_samples meshpress::formats
+  ${CMAKE_DL_LIBS})
+target_compile_definitions(web_plugin_tests PRIVATE
+  MESHPRESS_BUILD_KEY="${meshpress_build_key}" MESHPRESS_WEB_MODULE="$<TARGET_FILE:meshpress_web>")
+add_dependencies(web_plugin_tests meshpress)
 # Web delivery: .drc/.glb, publish; draco_decoder, assimp and draco_transcoder as clients.
 meshpress_test(web_tests COST 50 web_test.cc)
 # The Draco encoder test calls Draco directly, and reads the glTF JSON.
-target_link_libraries(web_tests PRIVATE meshpress_samples meshpress::pipeline draco::draco
+target_link_libraries(web_tests PRIVATE meshpress_samples meshpress::pipeline
+  meshpress::formats_web draco::draco
   Eigen3::Eigen nlohmann_json::nlohmann_json)
 add_dependencies(web_tests meshpress)
 

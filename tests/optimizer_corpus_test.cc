@@ -40,14 +40,14 @@ TEST_P(OptimizerCorpus, ExactIdempotentAndReadByOgre) {
 
   const formats::Format* format = formats::FindFormatByPath(path.string());
   ASSERT_NE(format, nullptr);
-  Result<std::vector<std::uint8_t>> out = format->write(optimized, {}, diag);
+  Result<std::vector<std::uint8_t>> out = formats::WriteToMemory(*format, optimized, {}, diag);
   ASSERT_TRUE(out.ok()) << out.status().ToString();
   // Idempotent: reading the output and optimizing again writes the same bytes.
   Diagnostics d2;
   Result<model::Asset> reread = formats::ReadAsset(path.string(), *out, d2, ro);
   ASSERT_TRUE(reread.ok()) << reread.status().ToString();
   ASSERT_TRUE(merge::Optimize(*reread, {}, d2).ok());
-  Result<std::vector<std::uint8_t>> out2 = format->write(*reread, {}, d2);
+  Result<std::vector<std::uint8_t>> out2 = formats::WriteToMemory(*format, *reread, {}, d2);
   ASSERT_TRUE(out2.ok());
   EXPECT_EQ(testing::FirstDifference(*out, *out2), "");
 

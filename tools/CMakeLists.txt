@@ -17,6 +17,8 @@ if(MESHPRESS_TOOLS)
   set_target_properties(meshpress PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   target_link_libraries(meshpress PRIVATE meshpress::meshpress meshpress::warnings
     meshpress::sanitize CLI11::CLI11)
+  # Not linked: loaded by the registry when a job reads or writes .drc/.glb (web_plugin.h).
+  add_dependencies(meshpress meshpress_web)
 endif()
 
 if(MESHPRESS_FUZZ)

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "formats/draco/error_bound.h"
 #include "src/base/diagnostics.h"
 #include "src/base/status.h"
 #include "src/model/asset.h"
@@ -30,13 +31,6 @@ struct WebWriteOptions {
   // Draco compression level 0..10 (10: smallest files, slowest encoder).
   int compression_level = 10;
 };
-
-// The quantization grid spacing for `max_error`: a position moves by at most half a cell per
-// axis, so spacing = 2 * max_error / sqrt(3) (slightly less, for float rounding).
-double GridSpacing(double max_error);
-// The default max_error for `asset`: 1e-4 of its bounding-box diagonal (of every vertex
-// position that a triangle uses). 0 for an asset without triangles.
-double DefaultMaxError(const model::Asset& asset);
 
 // One triangle submesh as a Draco mesh.
 struct SubmeshMesh {

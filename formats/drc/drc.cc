@@ -42,10 +42,6 @@ struct Slot {
 
 }  // namespace
 
-int Probe(std::span<const std::uint8_t> head) {
-  return head.size() >= 5 && std::memcmp(head.data(), "DRACO", 5) == 0 ? 100 : 0;
-}
-
 Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
                                         const draco_io::WebWriteOptions& options,
                                         Diagnostics& diag) {

@@ -321,11 +321,6 @@ Status UseCompressed(Json& doc, std::vector<std::uint8_t>& bin,
 
 }  // namespace
 
-int Probe(std::span<const std::uint8_t> head) {
-  if (head.size() < 8 || std::memcmp(head.data(), "glTF", 4) != 0) return 0;
-  return head[4] == 2 && head[5] == 0 && head[6] == 0 && head[7] == 0 ? 100 : 0;
-}
-
 Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
                                         const draco_io::WebWriteOptions& options,
                                         Diagnostics& diag) {

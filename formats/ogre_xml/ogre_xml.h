@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "src/base/diagnostics.h"
+#include "src/base/output.h"
 #include "src/base/status.h"
 #include "src/model/asset.h"
 #include "src/model/skeleton.h"
@@ -36,7 +37,8 @@ Result<model::Asset> Read(std::span<const std::uint8_t> bytes, Diagnostics& diag
 
 // Writes `asset` as XML: Ogre's elements and attributes for everything Ogre's dialect can
 // say, namespaced extras for the rest. Floats use the shortest text that reads back to the
-// same bits.
+// same bits. The text goes into `out` 64 KB at a time; the second form gives it in memory.
+Status Write(const model::Asset& asset, Diagnostics& diag, ByteOutput& out);
 Result<std::vector<std::uint8_t>> Write(const model::Asset& asset, Diagnostics& diag);
 
 // 100 for an XML document whose root element is <mesh>, 0 otherwise.
@@ -64,7 +66,9 @@ Result<model::Skeleton> ReadSkeleton(std::span<const std::uint8_t> bytes, Diagno
 
 // Writes `skeleton` in Ogre's dialect, which OgreXMLConverter reads, with the exact values in
 // namespaced extension attributes (never extension elements inside <bones> or
-// <bonehierarchy>), so that .skeleton -> .skeleton.xml -> .skeleton is byte-identical.
+// <bonehierarchy>), so that .skeleton -> .skeleton.xml -> .skeleton is byte-identical. As
+// for Write, into `out` or in memory.
+Status WriteSkeleton(const model::Skeleton& skeleton, Diagnostics& diag, ByteOutput& out);
 Result<std::vector<std::uint8_t>> WriteSkeleton(const model::Skeleton& skeleton, Diagnostics& diag);
 
 // 100 for an XML document whose root element is <skeleton>, 0 otherwise.

@@ -17,25 +17,15 @@ namespace {
 
 class SkeletonXmlWriter {
  public:
-  SkeletonXmlWriter(const model::Skeleton& s, Diagnostics& diag) : s_(s), diag_(diag) {}
-  Result<std::vector<std::uint8_t>> Run();
+  SkeletonXmlWriter(const model::Skeleton& s, Diagnostics& diag, ByteOutput& out)
+      : s_(s), diag_(diag), out_(out) {}
+  Status Run();
 
  private:
-  // --- text ---
-  // The text goes into out_[0, used_): out_'s capacity is reserved ahead from an estimate
-  // (untouched capacity costs no memory) and its size grows 64 KB at a time, so each piece
-  // is one memcpy and only the pages written are ever touched.
-  std::uint8_t* Room(std::size_t n) {
-    if (used_ + n > out_.size()) out_.resize(used_ + std::max<std::size_t>(n, 64 * 1024));
-    std::uint8_t* at = out_.data() + used_;
-    used_ += n;
-    return at;
-  }
-  void Put(std::string_view s) {
-    if (!s.empty()) std::memcpy(Room(s.size()), s.data(), s.size());
-  }
-  void Put(char c) { *Room(1) = static_cast<std::uint8_t>(c); }
-  void Tabs() { std::memset(Room(depth_), '\t', depth_); }
+  // --- text --- (each piece one memcpy into the output buffer)
+  void Put(std::string_view s) { out_.Put(s); }
+  void Put(char c) { out_.Put(c); }
+  void Tabs() { out_.Fill(depth_, '\t'); }
   void Open(const char* name) {
     Put('\n');
     Tabs();
@@ -116,8 +106,7 @@ class SkeletonXmlWriter {
 
   const model::Skeleton& s_;
   Diagnostics& diag_;
-  std::vector<std::uint8_t> out_;
-  std::size_t used_ = 0;
+  OutputBuffer out_;
   std::size_t depth_ = 0;
   std::vector<std::string> printed_;  // bone names as printed, by bone index
 };
@@ -317,7 +306,7 @@ void SkeletonXmlWriter::OpaqueChunks() {
   }
 }
 
-Result<std::vector<std::uint8_t>> SkeletonXmlWriter::Run() {
+Status SkeletonXmlWriter::Run() {
   // Ogre's dialect names bones in references, so a skeleton our readers refuse (duplicate
   // names, a track for a missing bone, NaN...) has no document.
   for (const model::SkeletonFinding& f : model::CheckSkeleton(s_))
@@ -331,12 +320,6 @@ Result<std::vector<std::uint8_t>> SkeletonXmlWriter::Run() {
     for (const model::SkeletonAnimation& a : s_.animations) names.push_back(PrintedName(a.name));
     WarnOfCollisions("animations", "animation", std::move(names));
   }
-
-  std::size_t keyframes = 0;
-  for (const model::SkeletonAnimation& a : s_.animations)
-    for (const model::BoneTrack& t : a.tracks) keyframes += t.keyframes.size();
-  // More than the corpus takes (Sinbad 260, jaiqua 281 bytes per keyframe).
-  out_.reserve(8192 + 500 * s_.bones.size() + 400 * keyframes);
 
   Put("<?xml version=\"1.0\"?>\n<skeleton");
   Attr("blendmode", BlendModeWord(s_.blend_mode));
@@ -362,15 +345,20 @@ Result<std::vector<std::uint8_t>> SkeletonXmlWriter::Run() {
   OpaqueChunks();
   Close("skeleton");
   Put('\n');
-  out_.resize(used_);
-  return std::move(out_);
+  return out_.Finish();
 }
 
 }  // namespace
 
+Status WriteSkeleton(const model::Skeleton& skeleton, Diagnostics& diag, ByteOutput& out) {
+  return SkeletonXmlWriter(skeleton, diag, out).Run();
+}
+
 Result<std::vector<std::uint8_t>> WriteSkeleton(const model::Skeleton& skeleton,
                                                 Diagnostics& diag) {
-  return SkeletonXmlWriter(skeleton, diag).Run();
+  VectorOutput out;
+  RETURN_IF_ERROR(WriteSkeleton(skeleton, diag, out));
+  return std::move(out.bytes);
 }
 
 }  // namespace meshpress::formats::ogre_xml

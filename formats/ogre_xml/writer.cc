@@ -113,32 +113,30 @@ void AppendColourComponent(std::string& out, int b) {
   out += s;  // unreachable for 0..255; keeps the value exact for our reader anyway
 }
 
-// The output text, built straight into the bytes that are returned (no final copy).
+// The output text, handed to the output a buffer at a time (OutputBuffer).
 class TextOut {
  public:
-  void reserve(std::size_t n) { bytes_.reserve(n); }
-  void append(const char* b, const char* e) { bytes_.insert(bytes_.end(), b, e); }
-  void append(std::size_t n, char c) {
-    bytes_.insert(bytes_.end(), n, static_cast<std::uint8_t>(c));
-  }
+  explicit TextOut(ByteOutput& out) : buffer_(out) {}
+  void append(std::size_t n, char c) { buffer_.Fill(n, c); }
+  void append(const char* b, const char* e) { buffer_.Put({b, static_cast<std::size_t>(e - b)}); }
   TextOut& operator+=(char c) {
-    bytes_.push_back(static_cast<std::uint8_t>(c));
+    buffer_.Put(c);
     return *this;
   }
   TextOut& operator+=(std::string_view s) {
-    append(s.data(), s.data() + s.size());
+    buffer_.Put(s);
     return *this;
   }
-  std::vector<std::uint8_t> Take() { return std::move(bytes_); }
+  Status Finish() { return buffer_.Finish(); }
 
  private:
-  std::vector<std::uint8_t> bytes_;
+  OutputBuffer buffer_;
 };
 
 class XmlWriter {
  public:
-  explicit XmlWriter(const model::Asset& a) : a_(a) {}
-  Result<std::vector<std::uint8_t>> Run();
+  XmlWriter(const model::Asset& a, ByteOutput& out) : a_(a), out_(out) {}
+  Status Run();
 
  private:
   // --- text primitives ---
@@ -299,15 +297,7 @@ void XmlWriter::TextIndices(const char* name, const model::IndexBuffer& ib) {
   out_ += '>';
 }
 
-Result<std::vector<std::uint8_t>> XmlWriter::Run() {
-  std::size_t estimate = 4096;
-  auto add = [&](const model::VertexData& vd) { estimate += vd.vertex_count * 160ull; };
-  if (a_.shared_geometry) add(*a_.shared_geometry);
-  for (const model::SubMesh& sm : a_.submeshes) {
-    if (sm.geometry) add(*sm.geometry);
-    estimate += sm.index.indices.size() * 12;
-  }
-  out_.reserve(estimate);
+Status XmlWriter::Run() {
   out_ += "<?xml version=\"1.0\"?>\n<mesh";
   AttrRaw("xmlns:mp", kNamespace);
   if (!a_.source.version.empty()) AttrString("mp:version", a_.source.version);
@@ -367,7 +357,7 @@ Result<std::vector<std::uint8_t>> XmlWriter::Run() {
   WriteExtras();
   --depth_;
   out_ += "\n</mesh>\n";
-  return out_.Take();
+  return out_.Finish();
 }
 
 void XmlWriter::WriteExtras() {
@@ -936,9 +926,14 @@ void XmlWriter::WriteAnimations(const std::vector<model::Animation>& anims) {
 
 }  // namespace
 
-Result<std::vector<std::uint8_t>> Write(const model::Asset& asset, Diagnostics& /*diag*/) {
-  XmlWriter w(asset);
-  return w.Run();
+Status Write(const model::Asset& asset, Diagnostics& /*diag*/, ByteOutput& out) {
+  return XmlWriter(asset, out).Run();
+}
+
+Result<std::vector<std::uint8_t>> Write(const model::Asset& asset, Diagnostics& diag) {
+  VectorOutput out;
+  RETURN_IF_ERROR(Write(asset, diag, out));
+  return std::move(out.bytes);
 }
 
 int Probe(std::span<const std::uint8_t> head) {

@@ -91,35 +91,72 @@ FileBytes::~FileBytes() {
   if (mapped_) ::munmap(const_cast<std::uint8_t*>(data_), size_);
 }
 
-Status WriteFileAtomic(const std::string& path, std::span<const std::uint8_t> bytes) {
-  std::string tmp = path + ".tmp-XXXXXX";
-  int fd = ::mkstemp(tmp.data());
-  if (fd < 0) return IoError("cannot create a temporary file for", path);
-  auto fail = [&](const char* what) {
-    Status s = IoError(what, path);
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    return s;
-  };
+Result<AtomicFile> AtomicFile::Create(const std::string& path) {
+  AtomicFile f;
+  f.path_ = path;
+  f.tmp_ = path + ".tmp-XXXXXX";
+  f.fd_ = ::mkstemp(f.tmp_.data());
+  if (f.fd_ < 0) return IoError("cannot create a temporary file for", path);
+  return f;
+}
+
+AtomicFile& AtomicFile::operator=(AtomicFile&& other) noexcept {
+  if (this == &other) return *this;
+  Discard();
+  path_ = std::move(other.path_);
+  tmp_ = std::move(other.tmp_);
+  fd_ = other.fd_;
+  other.fd_ = -1;
+  return *this;
+}
+
+void AtomicFile::Discard() {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  ::unlink(tmp_.c_str());
+  fd_ = -1;
+}
+
+Status AtomicFile::Fail(const char* what) {
+  Status s = IoError(what, path_);
+  Discard();
+  return s;
+}
+
+Status AtomicFile::Write(std::span<const std::uint8_t> bytes) {
+  if (fd_ < 0) return {ErrorCode::kIoError, "write after a failure or a commit of '" + path_ + "'"};
   std::size_t done = 0;
   while (done < bytes.size()) {
-    ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return fail("cannot write");
+    if (n <= 0) return Fail("cannot write");
     done += static_cast<std::size_t>(n);
   }
-  if (::fchmod(fd, 0644) != 0) return fail("cannot set permissions of");
+  return Status::Ok();
+}
+
+Status AtomicFile::Commit() {
+  if (fd_ < 0) return {ErrorCode::kIoError, "commit after a failure of '" + path_ + "'"};
+  if (::fchmod(fd_, 0644) != 0) return Fail("cannot set permissions of");
+  const int fd = fd_;
+  fd_ = -1;
   if (::close(fd) != 0) {
-    Status s = IoError("cannot close", path);
-    ::unlink(tmp.c_str());
+    Status s = IoError("cannot close", path_);
+    ::unlink(tmp_.c_str());
     return s;
   }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    Status s = IoError("cannot rename the temporary file to", path);
-    ::unlink(tmp.c_str());
+  if (::rename(tmp_.c_str(), path_.c_str()) != 0) {
+    Status s = IoError("cannot rename the temporary file to", path_);
+    ::unlink(tmp_.c_str());
     return s;
   }
   return Status::Ok();
+}
+
+Status WriteFileAtomic(const std::string& path, std::span<const std::uint8_t> bytes) {
+  ASSIGN_OR_RETURN(AtomicFile file, AtomicFile::Create(path));
+  RETURN_IF_ERROR(file.Write(bytes));
+  return file.Commit();
 }
 
 }  // namespace meshpress

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "src/base/output.h"
 #include "src/base/status.h"
 
 namespace meshpress {
@@ -32,6 +33,33 @@ class FileBytes {
   std::size_t size_ = 0;
   bool mapped_ = false;
   std::vector<std::uint8_t> copy_;
+};
+
+// A file written in pieces that appears under its name whole or not at all: the pieces go
+// to a temporary file beside `path`, which Commit() renames over `path` (no fsync: this
+// protects against our own failures, not against a power cut). Destroyed without a
+// successful Commit(), it removes the temporary file and `path` keeps its old content.
+// Errors have code kIoError. Move-only.
+class AtomicFile final : public ByteOutput {
+ public:
+  static Result<AtomicFile> Create(const std::string& path);
+  AtomicFile(AtomicFile&& other) noexcept { *this = std::move(other); }
+  AtomicFile& operator=(AtomicFile&& other) noexcept;
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  ~AtomicFile() override { Discard(); }
+
+  Status Write(std::span<const std::uint8_t> bytes) override;
+  Status Commit();
+
+ private:
+  AtomicFile() = default;
+  Status Fail(const char* what);
+  void Discard();
+
+  std::string path_;
+  std::string tmp_;
+  int fd_ = -1;
 };
 
 // Writes `bytes` to `path` so that `path` either keeps its old content or gets all the new

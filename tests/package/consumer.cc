@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
   const formats::Format* glb = formats::FindFormatByPath(out);
   if (glb == nullptr || glb->write == nullptr)
     return Fail({ErrorCode::kUnsupported, "no writer for " + out});
-  Result<std::vector<std::uint8_t>> bytes = glb->write(*asset, formats::WriteOptions{}, diag);
+  Result<std::vector<std::uint8_t>> bytes =
+      formats::WriteToMemory(*glb, *asset, formats::WriteOptions{}, diag);
   if (!bytes.ok()) return Fail(bytes.status());
   if (Status written = WriteFileAtomic(out, *bytes); !written.ok()) return Fail(written);
   std::printf("%s: %llu -> %llu triangles, %zu bytes\n", out.c_str(),

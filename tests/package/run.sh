@@ -38,8 +38,12 @@ check_glb() {  # file: the glTF binary header (magic, version 2, length) and a r
     { echo "$file: not a glTF 2.0 binary (magic '$magic', version $version, length $length)"; exit 1; }
   "$prefix/bin/meshpress" info "$file" >/dev/null
 }
-"$work/cmake/consumer" "$mesh" "$work/cmake.glb"
-"$work/consumer_pc" "$mesh" "$work/pc.glb"
+# The consumers write .glb through the installed web plug-in module (the prefix is not the
+# configured one, so they are told where it is; the installed tool finds it by itself).
+plugin=$(find "$prefix" -name meshpress_web.so)
+[[ -n "$plugin" ]] || { echo "no meshpress_web.so under $prefix"; exit 1; }
+MESHPRESS_WEB_PLUGIN=$plugin "$work/cmake/consumer" "$mesh" "$work/cmake.glb"
+MESHPRESS_WEB_PLUGIN=$plugin "$work/consumer_pc" "$mesh" "$work/pc.glb"
 check_glb "$work/cmake.glb"
 check_glb "$work/pc.glb"
 cmp "$work/cmake.glb" "$work/pc.glb"

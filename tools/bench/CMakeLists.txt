@@ -18,6 +18,6 @@ if(MESHOPTIMIZER_LIBRARY)
   # draco_transcoder) and measures each against its original with src/diff
   # (tools/bench/publish_size.sh).
   meshpress_bench(glb_error glb_error.cc)
-  target_link_libraries(glb_error PRIVATE meshpress::meshpress draco::draco
+  target_link_libraries(glb_error PRIVATE meshpress::meshpress meshpress::formats_web draco::draco
     nlohmann_json::nlohmann_json ${MESHOPTIMIZER_LIBRARY})
 endif()

@@ -91,6 +91,27 @@ Result<model::Bundle> Load(const LoadRequest& request, Diagnostics& diag) {
   return bundle;
 }
 
+namespace {
+
+// The strict rule: kStrict when the job's diagnostics hold a loss.
+Status CheckStrict(bool strict, const Diagnostics& diag) {
+  if (strict && diag.HasLoss())
+    return {ErrorCode::kStrict, "the output would lose what the warnings name; nothing written"};
+  return Status::Ok();
+}
+
+// `write(out)` makes the file straight into the temporary file of `path`, which becomes
+// `path` only when it is complete and the strict rule allows it.
+template <typename WriteFn>
+Status WriteStreamed(const std::string& path, bool strict, const Diagnostics& diag, WriteFn write) {
+  ASSIGN_OR_RETURN(AtomicFile file, AtomicFile::Create(path));
+  RETURN_IF_ERROR(write(file));
+  RETURN_IF_ERROR(CheckStrict(strict, diag));
+  return file.Commit();
+}
+
+}  // namespace
+
 Status Save(const model::Asset& asset, const SaveRequest& request, Diagnostics& diag) {
   const formats::Format* format = formats::FindFormatByPath(request.path);
   if (format != nullptr && format->is_skeleton())
@@ -99,24 +120,26 @@ Status Save(const model::Asset& asset, const SaveRequest& request, Diagnostics& 
   if (format == nullptr || format->write == nullptr)
     return {ErrorCode::kUnsupported,
             "cannot write '" + request.path + "': unknown output extension"};
-  ASSIGN_OR_RETURN(std::vector<std::uint8_t> bytes, format->write(asset, request.options, diag));
-  return WriteOutput(request.path, bytes, request.strict, diag);
+  if (format->check_write != nullptr) RETURN_IF_ERROR(format->check_write(request.options));
+  return WriteStreamed(request.path, request.strict, diag, [&](ByteOutput& out) {
+    return format->write(asset, request.options, diag, out);
+  });
 }
 
 Status Save(const model::Skeleton& skeleton, const SaveRequest& request, Diagnostics& diag) {
   const formats::Format* format = formats::FindFormatByPath(request.path);
-  if (format == nullptr || !format->is_skeleton())
+  if (format == nullptr || !format->is_skeleton() || format->write_skeleton == nullptr)
     return {ErrorCode::kUnsupported,
             "cannot write a skeleton as '" + request.path + "': use .skeleton or .skeleton.xml"};
-  ASSIGN_OR_RETURN(std::vector<std::uint8_t> bytes,
-                   format->write_skeleton(skeleton, request.options, diag));
-  return WriteOutput(request.path, bytes, request.strict, diag);
+  if (format->check_write != nullptr) RETURN_IF_ERROR(format->check_write(request.options));
+  return WriteStreamed(request.path, request.strict, diag, [&](ByteOutput& out) {
+    return format->write_skeleton(skeleton, request.options, diag, out);
+  });
 }
 
 Status WriteOutput(const std::string& path, std::span<const std::uint8_t> bytes, bool strict,
                    const Diagnostics& diag) {
-  if (strict && diag.HasLoss())
-    return {ErrorCode::kStrict, "the output would lose what the warnings name; nothing written"};
+  RETURN_IF_ERROR(CheckStrict(strict, diag));
   return WriteFileAtomic(path, bytes);
 }
 

@@ -53,8 +53,10 @@ struct SaveRequest {
   bool strict = false;
 };
 
-// Serialises `asset` in the format of `request.path` and writes it (WriteOutput). An unknown
-// extension, or one of a skeleton format, is kUnsupported.
+// Serialises `asset` in the format of `request.path` straight into a temporary file beside
+// it, which replaces `request.path` only when complete and allowed by the strict rule (see
+// WriteOutput): a failure leaves no file. An unknown extension, or one of a skeleton format,
+// is kUnsupported, and so are options the format refuses (before anything is created).
 Status Save(const model::Asset& asset, const SaveRequest& request, Diagnostics& diag);
 // The same for a skeleton (.skeleton, .skeleton.xml).
 Status Save(const model::Skeleton& skeleton, const SaveRequest& request, Diagnostics& diag);

@@ -6,7 +6,7 @@
 #include <chrono>
 #include <map>
 
-#include "formats/draco/draco_mesh.h"
+#include "formats/draco/error_bound.h"
 #include "formats/registry.h"
 #include "src/diff/diff.h"
 #include "src/diff/web_error.h"
@@ -36,7 +36,8 @@ Result<std::vector<std::uint8_t>> Publish(const model::Asset& input, const std::
   report.max_error_requested = options.max_error > 0 ? options.max_error : default_error;
 
   wo.max_error = report.max_error_requested;
-  ASSIGN_OR_RETURN(std::vector<std::uint8_t> bytes, format->write(asset, wo, diag));
+  ASSIGN_OR_RETURN(std::vector<std::uint8_t> bytes,
+                   formats::WriteToMemory(*format, asset, wo, diag));
   report.bytes = bytes.size();
 
   // What a client gets: decode our own bytes and compare with the input.
