@@ -2,6 +2,7 @@
 // The meshpress command line: parse arguments, run one command, map the result to an exit code.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstring>
 
 #include "tools/meshpress/cli.h"
 
@@ -15,12 +16,23 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "meshpress " MESHPRESS_VERSION);
   app.require_subcommand(1);
   int exit_code = cli::kExitOk;
-  cli::AddConvertCommand(app, exit_code);
-  cli::AddInfoCommand(app, exit_code);
-  cli::AddDiffCommand(app, exit_code);
-  cli::AddRecordsCommand(app, exit_code);
-  cli::AddOptimizeCommand(app, exit_code);
-  cli::AddPublishCommand(app, exit_code);
+  static constexpr struct {
+    const char* name;
+    void (*add)(CLI::App&, int&);
+  } kCommands[] = {{"convert", &cli::AddConvertCommand}, {"info", &cli::AddInfoCommand},
+                   {"diff", &cli::AddDiffCommand},       {"records", &cli::AddRecordsCommand},
+                   {"optimize", &cli::AddOptimizeCommand}, {"publish", &cli::AddPublishCommand}};
+  // A run names its command first: only that one is built (CLI11 builds every option of every
+  // command it is given, a third of a small job's start-up). Anything else (--help, a
+  // mistyped command) gets them all, for the full help and CLI11's own messages.
+  bool one = false;
+  for (const auto& c : kCommands)
+    if (argc > 1 && std::strcmp(argv[1], c.name) == 0) {
+      c.add(app, exit_code);
+      one = true;
+    }
+  if (!one)
+    for (const auto& c : kCommands) c.add(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
