@@ -19,8 +19,8 @@ int main(int argc, char** argv) {
   static constexpr struct {
     const char* name;
     void (*add)(CLI::App&, int&);
-  } kCommands[] = {{"convert", &cli::AddConvertCommand}, {"info", &cli::AddInfoCommand},
-                   {"diff", &cli::AddDiffCommand},       {"records", &cli::AddRecordsCommand},
+  } kCommands[] = {{"convert", &cli::AddConvertCommand},   {"info", &cli::AddInfoCommand},
+                   {"diff", &cli::AddDiffCommand},         {"records", &cli::AddRecordsCommand},
                    {"optimize", &cli::AddOptimizeCommand}, {"publish", &cli::AddPublishCommand}};
   // A run names its command first: only that one is built (CLI11 builds every option of every
   // command it is given, a third of a small job's start-up). Anything else (--help, a
