@@ -80,7 +80,8 @@ TEST_P(Max3dsCorpus, CountsMatchLib3ds) {
   // Material definitions: names and diffuse textures.
   std::multiset<std::pair<std::string, std::string>> defs,
       lib_defs(li.materials.begin(), li.materials.end());
-  for (const model::Material& m : a->materials) defs.insert({m.name, m.texture.value_or("")});
+  for (const model::EmbeddedMaterial& m : a->materials)
+    defs.insert({m.name, m.texture.value_or("")});
   EXPECT_EQ(defs, lib_defs);
 }
 

@@ -95,7 +95,7 @@ TEST_P(Max3dsRoundTrip, DirectRewriteKeepsMasksFlagsAndMaterials) {
       for (int k = 0; k < 3; ++k) EXPECT_EQ(Float32(x[i].position[k]), Float32(y[i].position[k]));
   }
   // Definitions: the file's, plus the default material when faces used it.
-  std::vector<model::Material> expected = a.materials;
+  std::vector<model::EmbeddedMaterial> expected = a.materials;
   bool uses_default = false;
   for (const model::SubMesh& sm : a.submeshes) uses_default |= sm.material == m3::kDefaultMaterial;
   ASSERT_GE(b.materials.size(), expected.size());

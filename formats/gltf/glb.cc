@@ -351,8 +351,8 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
     if (degenerate) diag.Warn("degenerate_triangles", draco_io::DegenerateMessage(degenerate));
   }
 
-  std::map<std::string, const model::Material*> defined;
-  for (const model::Material& m : asset.materials) defined.emplace(m.name, &m);
+  std::map<std::string, const model::EmbeddedMaterial*> defined;
+  for (const model::EmbeddedMaterial& m : asset.materials) defined.emplace(m.name, &m);
 
   draco::Scene scene;
   std::map<std::string, int> material_index;
@@ -454,7 +454,7 @@ Result<model::Asset> Read(std::span<const std::uint8_t> bytes, Diagnostics& diag
           draco_io::AddSubmeshName(asset, static_cast<std::uint16_t>(asset.submeshes.size()), name);
         if (mat && !material_seen[material_name]) {
           material_seen[material_name] = true;
-          model::Material& m = asset.materials.emplace_back();
+          model::EmbeddedMaterial& m = asset.materials.emplace_back();
           m.name = material_name;
           const draco::Vector4f c = mat->GetColorFactor();
           m.diffuse = std::array<Float32, 3>{Float32(c[0]), Float32(c[1]), Float32(c[2])};

@@ -165,7 +165,7 @@ class Reader {
   Status ReadMdata(const Chunk& c);
   Status ReadMaterial(const Chunk& c, std::size_t index);
   Status ReadColour(const Chunk& c, std::optional<std::array<Float32, 3>>& out);
-  Status ReadTexMap(const Chunk& c, model::Material& m);
+  Status ReadTexMap(const Chunk& c, model::EmbeddedMaterial& m);
   Status ReadNamedObject(const Chunk& c, std::size_t index);
   Status ReadTriObject(const Chunk& c, MeshData& mesh);
   Status ReadFaceArray(const Chunk& c, MeshData& mesh);
@@ -183,7 +183,7 @@ class Reader {
   std::vector<std::string> skipped_order_;
   std::vector<std::string> extra_bytes_;
   std::vector<MeshData> meshes_;
-  std::vector<model::Material> materials_;
+  std::vector<model::EmbeddedMaterial> materials_;
   std::string version_;
   std::size_t objects_ = 0, materials_seen_ = 0;
   std::optional<float> master_scale_;
@@ -431,7 +431,7 @@ Status Reader::ReadColour(const Chunk& c, std::optional<std::array<Float32, 3>>&
   return Status::Ok();
 }
 
-Status Reader::ReadTexMap(const Chunk& c, model::Material& m) {
+Status Reader::ReadTexMap(const Chunk& c, model::EmbeddedMaterial& m) {
   return Children(c.body(), c.end, "MAT_TEXMAP", [&](const Chunk& ch) -> Status {
     if (ch.id != MAT_MAPNAME) {
       Skipped("material_properties", ch.id);
@@ -449,7 +449,7 @@ Status Reader::ReadTexMap(const Chunk& c, model::Material& m) {
 
 Status Reader::ReadMaterial(const Chunk& c, std::size_t index) {
   Scope scope(*this, "MAT_ENTRY[" + std::to_string(index) + "]");
-  model::Material m;
+  model::EmbeddedMaterial m;
   bool named = false;
   Status walked = Children(c.body(), c.end, "MAT_ENTRY", [&](const Chunk& ch) -> Status {
     switch (ch.id) {

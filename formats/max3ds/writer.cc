@@ -64,7 +64,7 @@ struct ObjectBuild {
 
 struct WrittenMaterial {
   std::string name;  // as written
-  const model::Material* def = nullptr;
+  const model::EmbeddedMaterial* def = nullptr;
 };
 
 // Names cut to a limit and unique, compared as assimp does (case-insensitive).
@@ -198,7 +198,7 @@ void Writer::WarnUnsupported() {
 
 void Writer::CollectMaterials() {
   UniqueNames names;
-  auto add = [&](const std::string& source, const model::Material* def) {
+  auto add = [&](const std::string& source, const model::EmbeddedMaterial* def) {
     WrittenMaterial m;
     m.name = names.Take(source, kMaterialNameLimit, "Material");
     if (m.name != source) {
@@ -209,7 +209,7 @@ void Writer::CollectMaterials() {
     material_index_.try_emplace(source, static_cast<std::uint32_t>(materials_.size()));
     materials_.push_back(m);
   };
-  for (const model::Material& m : a_.materials) add(m.name, &m);
+  for (const model::EmbeddedMaterial& m : a_.materials) add(m.name, &m);
   for (const model::SubMesh& sm : a_.submeshes)
     if (!material_index_.count(sm.material)) add(sm.material, nullptr);
 }
@@ -347,8 +347,8 @@ void Writer::WriteColour(std::uint16_t id, const std::optional<std::array<Float3
 }
 
 void Writer::WriteMaterial(const WrittenMaterial& m) {
-  static const model::Material kNone;
-  const model::Material& def = m.def ? *m.def : kNone;
+  static const model::EmbeddedMaterial kNone;
+  const model::EmbeddedMaterial& def = m.def ? *m.def : kNone;
   Begin(MAT_ENTRY);
   Begin(MAT_NAME);
   CStr(m.name);

@@ -1140,7 +1140,7 @@ Status XmlReader::ReadExtras(const XMLElement* root) {
   if (const XMLElement* list = NsChild(root, "materials"))
     for (const XMLElement* m = list->FirstChildElement(Ns("material").c_str()); m;
          m = m->NextSiblingElement(Ns("material").c_str())) {
-      model::Material& mat = asset_.materials.emplace_back();
+      model::EmbeddedMaterial& mat = asset_.materials.emplace_back();
       RETURN_IF_ERROR(String(m, "name", mat.name, true));
       auto colour = [&](const char* name, std::optional<std::array<Float32, 3>>& out) -> Status {
         const char* s = m->Attribute(name);

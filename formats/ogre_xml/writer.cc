@@ -377,7 +377,7 @@ void XmlWriter::WriteExtras() {
   if (!a_.materials.empty()) {
     Open("mp:materials");
     EndOpen();
-    for (const model::Material& m : a_.materials) {
+    for (const model::EmbeddedMaterial& m : a_.materials) {
       Open("mp:material");
       AttrString("name", m.name);
       auto colour = [&](const char* name, const std::optional<std::array<Float32, 3>>& c) {

@@ -301,14 +301,15 @@ struct OpaqueChunk {
 };
 
 // A material definition carried inside the file (.3ds, glTF). Ogre meshes only name their
-// materials (they live in .material scripts), so for them this list is empty.
-struct Material {
+// materials (they live in .material scripts, model::Material in material.h), so for them
+// this list is empty.
+struct EmbeddedMaterial {
   std::string name;
   std::optional<std::array<Float32, 3>> ambient;  // linear 0..1 RGB
   std::optional<std::array<Float32, 3>> diffuse;
   std::optional<std::array<Float32, 3>> specular;
   std::optional<std::string> texture;  // diffuse texture file name
-  bool operator==(const Material&) const = default;
+  bool operator==(const EmbeddedMaterial&) const = default;
 };
 
 // --- the asset ------------------------------------------------------------------------------
@@ -338,7 +339,7 @@ struct Asset {
   std::vector<Extremes> extremes;
   std::vector<OpaqueChunk> opaque_chunks;    // unknown chunks inside M_MESH, in order
   std::vector<std::uint8_t> trailing_bytes;  // bytes after M_MESH at top level, as stored
-  std::vector<Material> materials;           // definitions carried by the file (not Ogre)
+  std::vector<EmbeddedMaterial> materials;   // definitions carried by the file (not Ogre)
   // Chunk ids of M_MESH's children in file order, with repeats (0x4000 per submesh...), and
   // the id of each opaque chunk where it stood. Empty means Ogre's writing order.
   std::vector<std::uint16_t> child_order;
