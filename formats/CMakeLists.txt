@@ -22,6 +22,9 @@ meshpress_layer(formats FOLDERS formats DEPENDS model base
     max3ds/reader.cc
     max3ds/smoothing.cc
     max3ds/writer.cc
+    ogre_material/reader.cc
+    ogre_material/script_tree.cc
+    ogre_material/writer.cc
     draco/error_bound.cc
     drc/probe.cc
     gltf/probe.cc

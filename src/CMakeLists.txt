@@ -18,7 +18,8 @@ meshpress_layer(model FOLDERS src/model DEPENDS base
     model/vertex_format.cc
     model/skeleton.cc
     model/skeleton_pose.cc
-    model/bone_link.cc)
+    model/bone_link.cc
+    model/material.cc)
 
 meshpress_layer(geometry FOLDERS src/geometry DEPENDS base
   SOURCES

@@ -109,6 +109,26 @@ target_compile_definitions(skeleton_pose_tests PRIVATE
 if(TARGET ogre_skeleton_oracle)
   add_dependencies(skeleton_pose_tests ogre_skeleton_oracle)
 endif()
+# Material scripts: Ogre 1.12's script compiler (OgreMain, no render system, textures never
+# loaded) is the oracle of the materials, in its own process.
+set(MESHPRESS_OGRE_MATERIAL_ORACLE "")
+if(OGRE_FOUND)
+  add_executable(ogre_material_oracle ogre_material_oracle.cc)
+  # An oracle of a foreign library: not instrumented by the sanitizer builds, and Ogre's
+  # headers are not held to our warnings.
+  target_link_libraries(ogre_material_oracle PRIVATE PkgConfig::OGRE)
+  set(MESHPRESS_OGRE_MATERIAL_ORACLE "$<TARGET_FILE:ogre_material_oracle>")
+endif()
+# Material scripts: against Ogre's own compiler (the oracle above) and the spec's rules.
+meshpress_test(material_tests COST 10 material_oracle_test.cc ogre_material_test.cc
+  material_cli_test.cc)
+target_link_libraries(material_tests PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(material_tests meshpress)
+target_compile_definitions(material_tests PRIVATE
+  MESHPRESS_OGRE_MATERIAL_ORACLE="${MESHPRESS_OGRE_MATERIAL_ORACLE}")
+if(TARGET ogre_material_oracle)
+  add_dependencies(material_tests ogre_material_oracle)
+endif()
 meshpress_test(optimizer_tests COST 30 optimizer_test.cc optimizer_corpus_test.cc)
 target_link_libraries(optimizer_tests PRIVATE meshpress_samples meshpress::pipeline)
 # The web plug-in module: loaded only when needed, by its build's key (formats/web_plugin.h).

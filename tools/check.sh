@@ -3,7 +3,7 @@
 # The whole test suite, as CI runs it (.ci/run calls this): installs the dependencies, builds
 # with -Werror, checks the includes against the layer table, runs the tests (with the
 # installed package's), runs them again under ASan+UBSan, runs every libFuzzer target for
-# 60 s (two at a time, the fifth alone), and checks the formatting. The builds are
+# 60 s (two at a time), and checks the formatting. The builds are
 # CMakePresets.json's.
 #   tools/check.sh            everything
 #   tools/check.sh --quick    dependencies, plain build, includes and tests only
@@ -109,8 +109,14 @@ for s in fish penguin robot spine.mesh; do
     "$skeleton_seeds/$s.ours.skeleton.xml" >/dev/null
 done
 rm -f "$skeleton_seeds/converter.log"
-run_fuzzer fuzz_ogre_skeleton "$skeleton_seeds" || failed=1
-rm -rf "$skeleton_seeds"
+# fuzz_ogre_material: every corpus material script (the packs' too) as seeds.
+material_seeds=$(mktemp -d)
+find ../shared/corpus/ogre-media -name '*.material' -exec cp {} "$material_seeds/" \;
+run_fuzzer fuzz_ogre_skeleton "$skeleton_seeds" & first=$!
+run_fuzzer fuzz_ogre_material "$material_seeds" & second=$!
+wait "$first" || failed=1
+wait "$second" || failed=1
+rm -rf "$skeleton_seeds" "$material_seeds"
 ((failed == 0)) || { echo "a fuzzer failed (see above)"; exit 1; }
 
 step "all checks passed"

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "src/model/asset.h"
+#include "src/model/material.h"
 #include "src/model/skeleton.h"
 
 namespace meshpress::model {
@@ -29,6 +30,12 @@ struct BundleMesh {
 struct BundleSkeleton {
   SourceFile file;
   Skeleton skeleton;
+};
+
+// A material script (.material) and the materials it defines, in file order.
+struct BundleMaterialScript {
+  SourceFile file;
+  std::vector<Material> materials;
 };
 
 enum class ReferenceKind : std::uint8_t {
@@ -65,8 +72,9 @@ struct Reference {
 
 // A job's files: a mesh with what it links, or a skeleton file of its own.
 struct Bundle {
-  std::vector<BundleMesh> meshes;         // one per mesh file of the job (one today)
-  std::vector<BundleSkeleton> skeletons;  // linked by a mesh, or the job's own file
+  std::vector<BundleMesh> meshes;                      // one per mesh file of the job (one today)
+  std::vector<BundleSkeleton> skeletons;               // linked by a mesh, or the job's own file
+  std::vector<BundleMaterialScript> material_scripts;  // the job's own script (info X.material)
   std::vector<Reference> references;
 
   // The reference of `kind` made by mesh `mesh`, or nullptr.

@@ -76,6 +76,35 @@ void PrintSkeletonInfo(const std::string& path, const model::Skeleton& s,
                 f.message.c_str());
 }
 
+void PrintMaterialScriptInfo(const std::string& path, const model::BundleMaterialScript& script) {
+  std::printf("%s: %s, %zu materials\n", path.c_str(), script.file.format.c_str(),
+              script.materials.size());
+  for (const model::Material& m : script.materials) {
+    std::string parents;
+    for (const std::string& p : m.parents) parents += (parents.empty() ? " : " : " ") + p;
+    std::printf("  material '%s'%s (line %d): %zu techniques\n", m.name.c_str(), parents.c_str(),
+                m.at.line, m.techniques.size());
+    for (std::size_t t = 0; t < m.techniques.size(); ++t) {
+      const model::Technique& tech = m.techniques[t];
+      std::printf("    technique %zu '%s' (scheme %s, lod %u): %zu passes\n", t, tech.name.c_str(),
+                  tech.scheme.c_str(), tech.lod_index, tech.passes.size());
+      for (std::size_t p = 0; p < tech.passes.size(); ++p) {
+        const model::Pass& pass = tech.passes[p];
+        std::printf("      pass %zu '%s': lighting %s, scene_blend %s %s, %zu texture units%s\n", p,
+                    pass.name.c_str(), pass.lighting ? "on" : "off", pass.scene_blend[0].c_str(),
+                    pass.scene_blend[1].c_str(), pass.units.size(),
+                    pass.programs.empty() ? "" : ", shader programs");
+        for (std::size_t u = 0; u < pass.units.size(); ++u) {
+          const model::TextureUnit& unit = pass.units[u];
+          std::printf("        unit %zu '%s': texture '%s' (%s, set %u, %s)\n", u,
+                      unit.name.c_str(), unit.texture.c_str(), unit.texture_type.c_str(),
+                      unit.tex_coord_set, unit.colour_op.empty() ? "" : unit.colour_op[0].c_str());
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void AddInfoCommand(CLI::App& app, int& exit_code) {
@@ -85,7 +114,7 @@ void AddInfoCommand(CLI::App& app, int& exit_code) {
     InputOptions input;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("info", "Describe a mesh or skeleton file");
+  CLI::App* cmd = app.add_subcommand("info", "Describe a mesh, skeleton or material script");
   cmd->add_option("IN", args->in, "Input file")->required();
   cmd->add_flag("--json", args->json, "Machine-readable output");
   cmd->add_option("--skeleton", args->skeleton,
@@ -97,6 +126,14 @@ void AddInfoCommand(CLI::App& app, int& exit_code) {
     pipeline::InfoResult r = pipeline::Info(request);
     exit_code = Finish(r.outcome);
     if (exit_code != kExitOk) return;
+    if (!r.bundle.material_scripts.empty()) {
+      const model::BundleMaterialScript& script = r.bundle.material_scripts[0];
+      if (args->json)
+        std::fputs(pipeline::MaterialScriptInfoJson(args->in, script).c_str(), stdout);
+      else
+        PrintMaterialScriptInfo(args->in, script);
+      return;
+    }
     if (r.bundle.meshes.empty()) {
       const model::Skeleton& skeleton = r.bundle.skeletons[0].skeleton;
       if (args->json)

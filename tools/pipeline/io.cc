@@ -3,6 +3,9 @@
 // rule.
 #include "tools/pipeline/io.h"
 
+#include <cctype>
+
+#include "formats/ogre_material/ogre_material.h"
 #include "formats/registry.h"
 #include "src/base/file_io.h"
 #include "tools/pipeline/resolve.h"
@@ -63,8 +66,52 @@ Result<model::BundleSkeleton> LoadSkeleton(const std::string& path,
   return out;
 }
 
+Result<model::BundleMaterialScript> LoadMaterialScript(
+    const std::string& path, const std::vector<std::filesystem::path>& search_folders,
+    Diagnostics& diag) {
+  ASSIGN_OR_RETURN(FileBytes file, FileBytes::Open(path));
+  std::vector<std::filesystem::path> folders{std::filesystem::path(path).parent_path()};
+  folders.insert(folders.end(), search_folders.begin(), search_folders.end());
+  const Resolver resolver(std::move(folders));
+  formats::ogre_material::ScriptReadOptions options;
+  options.open = [&](const std::string& name) -> Result<std::vector<std::uint8_t>> {
+    std::optional<Found> found = resolver.Find(name);
+    if (!found) return Status(ErrorCode::kIoError, "not found next to the script");
+    if (!found->resolution.exact())
+      diag.Note("material", "import '" + name + "' found as " + found->path.string());
+    return ReadFile(found->path.string());
+  };
+  Result<std::vector<model::Material>> materials =
+      formats::ogre_material::ReadScript(file.bytes(), path, diag, options);
+  if (!materials.ok()) return materials.status();  // located "path:line:column"
+  model::BundleMaterialScript out;
+  out.file.path = path;
+  out.file.format = "ogre-material";
+  out.materials = std::move(materials).value();
+  return out;
+}
+
+namespace {
+
+bool IsMaterialScript(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".material";
+}
+
+}  // namespace
+
 Result<model::Bundle> Load(const LoadRequest& request, Diagnostics& diag) {
   const std::string& path = request.path;
+  if (IsMaterialScript(path)) {
+    if (!request.accept_material_script)
+      return InvalidInput("'" + path + "' is a material script; this command needs a mesh");
+    ASSIGN_OR_RETURN(model::BundleMaterialScript script,
+                     LoadMaterialScript(path, request.search_folders, diag));
+    model::Bundle bundle;
+    bundle.material_scripts.push_back(std::move(script));
+    return bundle;
+  }
   const formats::Format* format = formats::FindFormatByPath(path);
   if (format != nullptr && format->is_skeleton()) {
     if (!request.accept_skeleton)

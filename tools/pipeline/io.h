@@ -26,6 +26,8 @@ struct LoadRequest {
   // A skeleton file (.skeleton, .skeleton.xml) is a valid input of the job (info, convert,
   // diff); otherwise it is refused (kInvalidInput) as "not a mesh".
   bool accept_skeleton = false;
+  // A material script (.material) is a valid input of the job (info); otherwise refused.
+  bool accept_material_script = false;
   // Read the skeleton the mesh links (when it resolves) into the bundle. A skeleton that
   // cannot be read is then a note and a Reference::load_error, not a failure of the job.
   bool read_skeleton = false;
@@ -40,6 +42,12 @@ struct LoadRequest {
 // (pipeline::Resolver), and reads it when asked. A name that resolves to no file is a
 // reference without a path, not an error. Errors name the file: "PATH, offset 0x..: ...".
 Result<model::Bundle> Load(const LoadRequest& request, Diagnostics& diag);
+
+// Reads one material script; its imports are looked for in its own folder, then in
+// `search_folders` (as Ogre opens them through its resource group).
+Result<model::BundleMaterialScript> LoadMaterialScript(
+    const std::string& path, const std::vector<std::filesystem::path>& search_folders,
+    Diagnostics& diag);
 
 // Reads one skeleton file (the format from its extension, confirmed by its content).
 Result<model::BundleSkeleton> LoadSkeleton(const std::string& path,

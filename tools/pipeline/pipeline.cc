@@ -121,9 +121,12 @@ std::string Describe(const SkeletonLink& link) {
 
 InfoResult Info(const InfoRequest& request) {
   InfoResult r;
-  Result<model::Bundle> bundle = Load(WithSkeletons(request.input), r.outcome.diagnostics);
+  LoadRequest input = WithSkeletons(request.input);
+  input.accept_material_script = true;
+  Result<model::Bundle> bundle = Load(input, r.outcome.diagnostics);
   if (!r.outcome.Check(bundle.status(), Step::kLoad)) return r;
   r.bundle = std::move(bundle).value();
+  if (!r.bundle.material_scripts.empty()) return r;
   r.link = LinkOf(r.bundle);
   if (r.bundle.meshes.empty())
     for (model::SkeletonFinding& f : model::CheckSkeleton(r.bundle.skeletons[0].skeleton))

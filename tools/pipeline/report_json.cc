@@ -258,6 +258,92 @@ std::string InfoJson(const std::string& path, const model::Asset& a,
   return j.str();
 }
 
+namespace {
+
+void ColourJson(JsonWriter& j, std::string_view key, const model::MaterialColour& c) {
+  if (c.vertex) {
+    j.String(key, "vertexcolour");
+    return;
+  }
+  j.BeginArray(key);
+  for (float v : c.rgba) j.Float("", v);
+  j.EndArray();
+}
+
+void UnitJson(JsonWriter& j, const model::TextureUnit& u) {
+  j.BeginObject();
+  j.String("name", u.name);
+  j.String("texture", u.texture);
+  j.String("texture_type", u.texture_type);
+  if (!u.frames.empty()) {
+    j.BeginArray("frames");
+    for (const std::string& f : u.frames) j.String("", f);
+    j.EndArray();
+  }
+  j.UInt("tex_coord_set", u.tex_coord_set);
+  j.String("colour_op", u.colour_op.empty() ? "" : u.colour_op[0]);
+  j.String("env_map", u.env_map);
+  j.UInt("line", static_cast<std::uint64_t>(u.at.line));
+  j.EndObject();
+}
+
+}  // namespace
+
+std::string MaterialScriptInfoJson(const std::string& path,
+                                   const model::BundleMaterialScript& script) {
+  JsonWriter j;
+  j.BeginObject();
+  j.String("file", path);
+  j.String("format", script.file.format);
+  j.BeginArray("materials");
+  for (const model::Material& m : script.materials) {
+    j.BeginObject();
+    j.String("name", m.name);
+    j.UInt("line", static_cast<std::uint64_t>(m.at.line));
+    j.BeginArray("parents");
+    for (const std::string& p : m.parents) j.String("", p);
+    j.EndArray();
+    j.BeginArray("techniques");
+    for (const model::Technique& t : m.techniques) {
+      j.BeginObject();
+      j.String("name", t.name);
+      j.String("scheme", t.scheme);
+      j.UInt("lod_index", t.lod_index);
+      j.BeginArray("passes");
+      for (const model::Pass& p : t.passes) {
+        j.BeginObject();
+        j.String("name", p.name);
+        ColourJson(j, "ambient", p.ambient);
+        ColourJson(j, "diffuse", p.diffuse);
+        ColourJson(j, "specular", p.specular);
+        j.Float("shininess", p.shininess);
+        ColourJson(j, "emissive", p.emissive);
+        j.BeginArray("scene_blend");
+        for (const std::string& f : p.scene_blend) j.String("", f);
+        j.EndArray();
+        j.Bool("lighting", p.lighting);
+        j.Bool("depth_write", p.depth_write);
+        j.String("cull_hardware", p.cull_hardware);
+        j.String("alpha_rejection", p.alpha_rejection);
+        j.UInt("alpha_rejection_value", p.alpha_rejection_value);
+        j.UInt("programs", p.programs.size());
+        j.UInt("rtss", p.rtss.size());
+        j.BeginArray("units");
+        for (const model::TextureUnit& u : p.units) UnitJson(j, u);
+        j.EndArray();
+        j.EndObject();
+      }
+      j.EndArray();
+      j.EndObject();
+    }
+    j.EndArray();
+    j.EndObject();
+  }
+  j.EndArray();
+  j.EndObject();
+  return j.str() + "\n";
+}
+
 std::string SkeletonInfoJson(const std::string& path, const model::Skeleton& s,
                              const std::vector<model::SkeletonFinding>& findings) {
   JsonWriter j;

@@ -27,6 +27,10 @@ std::string DiffJson(const std::string& a, const std::string& b, const diff::Dif
 std::string InfoJson(const std::string& path, const model::Asset& asset,
                      const std::optional<SkeletonLink>& link = std::nullopt);
 // `info --json` of a skeleton file; `findings` are CheckSkeleton's non-errors.
+// `info X.material --json`: the script's materials with their techniques, passes and units.
+std::string MaterialScriptInfoJson(const std::string& path,
+                                   const model::BundleMaterialScript& script);
+
 std::string SkeletonInfoJson(const std::string& path, const model::Skeleton& skeleton,
                              const std::vector<model::SkeletonFinding>& findings);
 // `diff --json` of two skeletons.
