@@ -121,7 +121,7 @@ if(OGRE_FOUND)
 endif()
 # Material scripts: against Ogre's own compiler (the oracle above) and the spec's rules.
 meshpress_test(material_tests COST 10 material_oracle_test.cc ogre_material_test.cc
-  material_cli_test.cc)
+  material_cli_test.cc material_resolution_test.cc)
 target_link_libraries(material_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(material_tests meshpress)
 target_compile_definitions(material_tests PRIVATE

@@ -133,7 +133,10 @@ class Translator {
       }
       if (n.kind != Node::Kind::kObject || n.abstract) continue;
       if (n.cls != "material") {
-        Skipped(n);
+        if (OneOf(n.cls, kSkippedObjects))
+          Skipped(n);
+        else
+          Unknown("a script", n);
         continue;
       }
       if (n.name.empty())

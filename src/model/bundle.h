@@ -68,13 +68,22 @@ struct Reference {
   // When the file was read: its index in the Bundle's list of its kind (skeletons...).
   std::optional<std::size_t> loaded;
   std::string load_error;  // why a found file could not be read; empty when read or not tried
+  // kMaterialScript: `name` is the material, `path` the script defining it (at `line`), and
+  // `loaded` indexes material_scripts; none of them for Ogre's built-in materials.
+  bool built_in = false;
+  int line = 0;
+  // kTexture: the material whose chosen pass uses it and what for (TextureRoleName).
+  std::string material;
+  std::string role;
 };
 
 // A job's files: a mesh with what it links, or a skeleton file of its own.
 struct Bundle {
-  std::vector<BundleMesh> meshes;                      // one per mesh file of the job (one today)
-  std::vector<BundleSkeleton> skeletons;               // linked by a mesh, or the job's own file
-  std::vector<BundleMaterialScript> material_scripts;  // the job's own script (info X.material)
+  std::vector<BundleMesh> meshes;         // one per mesh file of the job (one today)
+  std::vector<BundleSkeleton> skeletons;  // linked by a mesh, or the job's own file
+  // The job's own script (info X.material), or every script read to resolve a mesh's
+  // materials.
+  std::vector<BundleMaterialScript> material_scripts;
   std::vector<Reference> references;
 
   // The reference of `kind` made by mesh `mesh`, or nullptr.

@@ -128,6 +128,36 @@ struct Material {
   ScriptPlace at;  // where its definition starts
 };
 
+// The technique a converter uses (ogre-material-script.md 5.3): among those of scheme
+// Default and lod index 0, the first without GPU programs, else the first; nullptr when
+// there is none or it has no pass. Only its first pass becomes the glTF material.
+const Technique* ChosenTechnique(const Material& m);
+
+// What a texture of a pass is for, by the rules of sections 9.2 (fixed-function and RTSS
+// passes: by colour operation, environment mapping and the RTSS properties) and 9.7 (passes
+// with GPU programs: by unit name).
+enum class TextureRole : std::uint8_t {
+  kBaseColour,      // the first base candidate
+  kEmissive,        // the first add unit
+  kNormal,          // RTSS normal map, or a shader unit named so
+  kMetalRoughness,  // RTSS lighting_stage metal_roughness texture
+  kOcclusion,
+  kDetail,       // a further base candidate (lightmap, detail map): lossy in glTF
+  kEnvironment,  // env_map: a reflection, not a surface texture
+  kOther,        // blends glTF cannot say, shader units of no known name
+  kNotATexture,  // no file: no texture name, content_type other than named
+};
+const char* TextureRoleName(TextureRole role);  // "base_colour", "emissive", ...
+
+struct TextureUse {
+  TextureRole role = TextureRole::kOther;
+  std::string texture;  // the name as written (the first frame of an anim_texture)
+  // The unit it is in, or npos for a texture named by an RTSS property of the pass.
+  std::size_t unit = static_cast<std::size_t>(-1);
+  unsigned tex_coord_set = 0;
+};
+std::vector<TextureUse> TextureUses(const Pass& pass);
+
 // Ogre's built-in materials (defined in code, in no script): BaseWhite (white, lit) and
 // BaseWhiteNoLighting (white, unlit). nullopt for any other name.
 std::optional<Material> BuiltInMaterial(const std::string& name);

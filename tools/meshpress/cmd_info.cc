@@ -105,11 +105,29 @@ void PrintMaterialScriptInfo(const std::string& path, const model::BundleMateria
   }
 }
 
+// Each material the mesh names: where it is defined, and its textures' files.
+void PrintMaterials(const model::Bundle& bundle) {
+  for (const model::Reference& m : bundle.references) {
+    if (m.kind != model::ReferenceKind::kMaterialScript) continue;
+    if (m.built_in)
+      std::printf("  material '%s': Ogre's built-in\n", m.name.c_str());
+    else if (m.path)
+      std::printf("  material '%s': %s:%d\n", m.name.c_str(), m.path->string().c_str(), m.line);
+    else
+      std::printf("  material '%s': not defined (white)\n", m.name.c_str());
+    for (const model::Reference& t : bundle.references)
+      if (t.kind == model::ReferenceKind::kTexture && t.material == m.name)
+        std::printf("    %s '%s': %s\n", t.role.c_str(), t.name.c_str(),
+                    t.path ? t.path->string().c_str() : "not found");
+  }
+}
+
 }  // namespace
 
 void AddInfoCommand(CLI::App& app, int& exit_code) {
   struct Args {
     std::string in, skeleton;
+    std::vector<std::string> materials, textures;
     bool json = false;
     InputOptions input;
   };
@@ -119,14 +137,22 @@ void AddInfoCommand(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", args->json, "Machine-readable output");
   cmd->add_option("--skeleton", args->skeleton,
                   "The mesh's skeleton file (default: the one its link names, next to it)");
+  cmd->add_option("--materials", args->materials,
+                  "A folder of .material scripts, after the mesh's own (repeatable)");
+  cmd->add_option("--textures", args->textures,
+                  "A folder of textures, after the script's and the mesh's (repeatable)");
   AddInputOptions(cmd, args->input);
   cmd->callback([args, &exit_code] {
     pipeline::InfoRequest request{Input(args->in, args->input)};
     request.input.skeleton_path = args->skeleton;
+    request.input.material_folders.assign(args->materials.begin(), args->materials.end());
+    request.input.texture_folders.assign(args->textures.begin(), args->textures.end());
+    request.input.search_folders.insert(request.input.search_folders.end(), args->materials.begin(),
+                                        args->materials.end());
     pipeline::InfoResult r = pipeline::Info(request);
     exit_code = Finish(r.outcome);
     if (exit_code != kExitOk) return;
-    if (!r.bundle.material_scripts.empty()) {
+    if (r.bundle.meshes.empty() && r.bundle.skeletons.empty()) {  // a material script
       const model::BundleMaterialScript& script = r.bundle.material_scripts[0];
       if (args->json)
         std::fputs(pipeline::MaterialScriptInfoJson(args->in, script).c_str(), stdout);
@@ -144,10 +170,11 @@ void AddInfoCommand(CLI::App& app, int& exit_code) {
     }
     const model::Asset& asset = r.bundle.meshes[0].asset;
     if (args->json) {
-      std::fputs(pipeline::InfoJson(args->in, asset, r.link).c_str(), stdout);
+      std::fputs(pipeline::InfoJson(args->in, asset, r.link, &r.bundle).c_str(), stdout);
     } else {
       PrintInfo(args->in, asset);
       if (r.link) std::printf("  %s\n", pipeline::Describe(*r.link).c_str());
+      PrintMaterials(r.bundle);
     }
   });
 }

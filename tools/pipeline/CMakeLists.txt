@@ -4,6 +4,7 @@
 meshpress_layer(pipeline FOLDERS tools/pipeline DEPENDS formats optimize diff geometry model base
   SOURCES
     io.cc
+    materials.cc
     pipeline.cc
     publish.cc
     report_json.cc

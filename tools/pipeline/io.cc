@@ -8,6 +8,7 @@
 #include "formats/ogre_material/ogre_material.h"
 #include "formats/registry.h"
 #include "src/base/file_io.h"
+#include "tools/pipeline/materials.h"
 #include "tools/pipeline/resolve.h"
 
 namespace meshpress::pipeline {
@@ -135,6 +136,7 @@ Result<model::Bundle> Load(const LoadRequest& request, Diagnostics& diag) {
   folders.insert(folders.end(), request.search_folders.begin(), request.search_folders.end());
   const Resolver resolver(std::move(folders));
   RETURN_IF_ERROR(AddSkeleton(request, resolver, bundle, diag));
+  if (request.read_materials) RETURN_IF_ERROR(AddMaterials(request, bundle, diag));
   return bundle;
 }
 

@@ -34,6 +34,12 @@ struct LoadRequest {
   // The mesh's skeleton is this file instead of the one its link names (--skeleton); read
   // when read_skeleton, and then a failure to read it is the job's error.
   std::string skeleton_path;
+  // Resolve the mesh's materials (materials.h): every script in the mesh's folder and in
+  // material_folders, then each texture in the defining script's folder, the mesh's and
+  // texture_folders (--materials, --textures).
+  bool read_materials = false;
+  std::vector<std::filesystem::path> material_folders;
+  std::vector<std::filesystem::path> texture_folders;
 };
 
 // Reads the file of `request.path`: a mesh into a one-mesh bundle, or (accept_skeleton) a

@@ -123,10 +123,11 @@ InfoResult Info(const InfoRequest& request) {
   InfoResult r;
   LoadRequest input = WithSkeletons(request.input);
   input.accept_material_script = true;
+  input.read_materials = true;
   Result<model::Bundle> bundle = Load(input, r.outcome.diagnostics);
   if (!r.outcome.Check(bundle.status(), Step::kLoad)) return r;
   r.bundle = std::move(bundle).value();
-  if (!r.bundle.material_scripts.empty()) return r;
+  if (r.bundle.meshes.empty() && r.bundle.skeletons.empty()) return r;  // a script
   r.link = LinkOf(r.bundle);
   if (r.bundle.meshes.empty())
     for (model::SkeletonFinding& f : model::CheckSkeleton(r.bundle.skeletons[0].skeleton))

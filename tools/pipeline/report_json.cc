@@ -176,7 +176,7 @@ std::string DiffJson(const std::string& a, const std::string& b, const diff::Dif
 }
 
 std::string InfoJson(const std::string& path, const model::Asset& a,
-                     const std::optional<SkeletonLink>& link) {
+                     const std::optional<SkeletonLink>& link, const model::Bundle* bundle) {
   model::AssetStats stats = model::ComputeStats(a);
   PresentParts p = Present(a);
   JsonWriter j;
@@ -250,6 +250,38 @@ std::string InfoJson(const std::string& path, const model::Asset& a,
       j.UInt("vertices_unassigned", c.vertices_unassigned);
     }
     j.EndObject();
+  }
+  if (bundle != nullptr) {
+    j.BeginArray("materials");
+    for (const model::Reference& m : bundle->references) {
+      if (m.kind != model::ReferenceKind::kMaterialScript) continue;
+      j.BeginObject();
+      j.String("name", m.name);
+      if (m.built_in)
+        j.String("defined_in", "built-in");
+      else if (m.path)
+        j.String("defined_in", m.path->string());
+      else
+        j.Null("defined_in");
+      if (m.path) j.UInt("line", static_cast<std::uint64_t>(m.line));
+      j.Bool("letter_case", m.resolution.letter_case);
+      j.BeginArray("textures");
+      for (const model::Reference& t : bundle->references) {
+        if (t.kind != model::ReferenceKind::kTexture || t.material != m.name) continue;
+        j.BeginObject();
+        j.String("role", t.role);
+        j.String("name", t.name);
+        if (t.path)
+          j.String("file", t.path->string());
+        else
+          j.Null("file");
+        j.Bool("found", t.path.has_value());
+        j.EndObject();
+      }
+      j.EndArray();
+      j.EndObject();
+    }
+    j.EndArray();
   }
   if (a.poses) j.UInt("poses", a.poses->size());
   if (a.animations) j.UInt("animations", a.animations->size());

@@ -24,8 +24,11 @@ std::string PublishReportJson(const PublishReport& report);
 // `diff --json`: the comparison of the files `a` and `b`.
 std::string DiffJson(const std::string& a, const std::string& b, const diff::DiffReport& report);
 // `info --json`: what the mesh file `path` holds, and how its skeleton link resolved.
+// With `bundle` (read with LoadRequest::read_materials): `materials`, each material the mesh
+// names with where it is defined and its textures' files.
 std::string InfoJson(const std::string& path, const model::Asset& asset,
-                     const std::optional<SkeletonLink>& link = std::nullopt);
+                     const std::optional<SkeletonLink>& link = std::nullopt,
+                     const model::Bundle* bundle = nullptr);
 // `info --json` of a skeleton file; `findings` are CheckSkeleton's non-errors.
 // `info X.material --json`: the script's materials with their techniques, passes and units.
 std::string MaterialScriptInfoJson(const std::string& path,
