@@ -295,7 +295,7 @@ class Parser {
       out.push_back(std::move(n));
       return Status::Ok();
     }
-    if (words.empty() && bases.empty()) {
+    if (words.empty()) {  // a colon's part is not a value of a property
       diag_.Warn("material", Where(file_, first.line, first.column) + ": '" + first.text +
                                  "' has no value (Ogre: missing property value): ignored");
       return Status::Ok();
