@@ -19,7 +19,8 @@ meshpress_layer(model FOLDERS src/model DEPENDS base
     model/skeleton.cc
     model/skeleton_pose.cc
     model/bone_link.cc
-    model/material.cc)
+    model/material.cc
+    model/web_material.cc)
 
 meshpress_layer(geometry FOLDERS src/geometry DEPENDS base
   SOURCES

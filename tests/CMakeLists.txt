@@ -46,7 +46,7 @@ function(meshpress_test name)
 endfunction()
 
 meshpress_test(unit_tests NO_CORPUS vertex_format_test.cc scratch_test.cc output_test.cc)
-meshpress_test(model_tests NO_CORPUS model_test.cc)
+meshpress_test(model_tests NO_CORPUS model_test.cc web_material_test.cc)
 meshpress_test(ogre_binary_tests ogre_binary_corpus_test.cc ogre_binary_robustness_test.cc
   ogre_binary_legacy_test.cc)
 add_dependencies(ogre_binary_tests meshpress)

@@ -31,46 +31,6 @@ std::string Colour(const model::MaterialColour& c) {
   return F(c.rgba[0]) + " " + F(c.rgba[1]) + " " + F(c.rgba[2]) + " " + F(c.rgba[3]);
 }
 
-// Ogre's TextureUnitState::recalcTextureMatrix, in float as Ogre computes it.
-std::array<float, 16> OgreTextureMatrix(const model::TextureUnit& u) {
-  if (u.transform) return *u.transform;
-  using M = std::array<float, 16>;
-  auto mul = [](const M& a, const M& b) {
-    M r{};
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j)
-        for (int k = 0; k < 4; ++k) r[i * 4 + j] += a[i * 4 + k] * b[k * 4 + j];
-    return r;
-  };
-  const M identity = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-  M x = identity;
-  if (u.scale[0] != 1 || u.scale[1] != 1) {
-    x[0] = 1 / u.scale[0];
-    x[5] = 1 / u.scale[1];
-    x[3] = -0.5f * x[0] + 0.5f;
-    x[7] = -0.5f * x[5] + 0.5f;
-  }
-  if (u.scroll[0] != 0 || u.scroll[1] != 0) {
-    M t = identity;
-    t[3] = u.scroll[0];
-    t[7] = u.scroll[1];
-    x = mul(t, x);
-  }
-  if (u.rotate != 0) {
-    const float theta = u.rotate * static_cast<float>(M_PI / 180.0);
-    const float c = std::cos(theta), s = std::sin(theta);
-    M r = identity;
-    r[0] = c;
-    r[1] = -s;
-    r[4] = s;
-    r[5] = c;
-    r[3] = 0.5f + (-0.5f * c - -0.5f * s);
-    r[7] = 0.5f + (-0.5f * s + -0.5f * c);
-    x = mul(r, x);
-  }
-  return x;
-}
-
 // Our materials in the oracle's dump format (ogre_material_oracle.cc).
 std::string Dump(const std::vector<model::Material>& materials) {
   std::ostringstream o;
@@ -136,7 +96,7 @@ std::string Dump(const std::vector<model::Material>& materials) {
           o << "scale " << F(u.scale[0]) << " " << F(u.scale[1]) << "\n";
           o << "rotate " << F(u.rotate) << "\n";
           o << "transform";
-          for (float v : OgreTextureMatrix(u)) o << " " << F(v);
+          for (float v : model::OgreTextureMatrix(u)) o << " " << F(v);
           o << "\n";
         }
       }

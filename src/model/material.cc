@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "src/model/material.h"
 
+#include <cmath>
 #include <initializer_list>
 
 namespace meshpress::model {
@@ -60,6 +61,45 @@ const Technique* ChosenTechnique(const Material& m) {
     if (!HasPrograms(t)) return t.passes.empty() ? nullptr : &t;
   }
   return first != nullptr && !first->passes.empty() ? first : nullptr;
+}
+
+std::array<float, 16> OgreTextureMatrix(const TextureUnit& u) {
+  if (u.transform) return *u.transform;
+  using M = std::array<float, 16>;
+  auto mul = [](const M& a, const M& b) {
+    M r{};
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        for (int k = 0; k < 4; ++k) r[i * 4 + j] += a[i * 4 + k] * b[k * 4 + j];
+    return r;
+  };
+  const M identity = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  M x = identity;
+  if (u.scale[0] != 1 || u.scale[1] != 1) {
+    x[0] = 1 / u.scale[0];
+    x[5] = 1 / u.scale[1];
+    x[3] = -0.5f * x[0] + 0.5f;
+    x[7] = -0.5f * x[5] + 0.5f;
+  }
+  if (u.scroll[0] != 0 || u.scroll[1] != 0) {
+    M t = identity;
+    t[3] = u.scroll[0];
+    t[7] = u.scroll[1];
+    x = mul(t, x);
+  }
+  if (u.rotate != 0) {
+    const float theta = u.rotate * static_cast<float>(3.14159265358979323846 / 180.0);
+    const float c = std::cos(theta), s = std::sin(theta);
+    M r = identity;
+    r[0] = c;
+    r[1] = -s;
+    r[4] = s;
+    r[5] = c;
+    r[3] = 0.5f + (-0.5f * c - -0.5f * s);
+    r[7] = 0.5f + (-0.5f * s + -0.5f * c);
+    x = mul(r, x);
+  }
+  return x;
 }
 
 const char* TextureRoleName(TextureRole role) {

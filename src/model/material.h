@@ -158,6 +158,11 @@ struct TextureUse {
 };
 std::vector<TextureUse> TextureUses(const Pass& pass);
 
+// The texture matrix Ogre 1.12 applies to a unit's coordinates (TextureUnitState::
+// recalcTextureMatrix, in float as Ogre computes it): `transform` when set, else scale about
+// the centre, then scroll, then rotate about the centre. Row-major 4x4.
+std::array<float, 16> OgreTextureMatrix(const TextureUnit& unit);
+
 // Ogre's built-in materials (defined in code, in no script): BaseWhite (white, lit) and
 // BaseWhiteNoLighting (white, unlit). nullopt for any other name.
 std::optional<Material> BuiltInMaterial(const std::string& name);
