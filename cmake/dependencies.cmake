@@ -21,13 +21,26 @@ find_package(FastFloat REQUIRED)
 find_package(draco REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
+# formats/image, the glTF publisher's textures: stb_image decodes PNG, JPEG, TGA and BMP (its
+# header only, compiled into formats/image/stb_decode.cc; Debian's libstb.so is not linked
+# there), libsquish decodes the DDS blocks, libpng encodes PNG, zlib's crc32 checks the PNG
+# files passed through. Debian's libsquish.pc has an empty prefix (-I/include, which CMake
+# refuses in an imported target), so libsquish is found by hand as Squish::Squish, as
+# cmake/meshpressConfig.cmake.in finds it for the installed package.
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+find_library(MESHPRESS_SQUISH_LIBRARY squish REQUIRED)
+find_path(MESHPRESS_SQUISH_INCLUDE_DIR squish.h REQUIRED)
+if(NOT TARGET Squish::Squish)
+  add_library(Squish::Squish UNKNOWN IMPORTED)
+  set_target_properties(Squish::Squish PROPERTIES IMPORTED_LOCATION "${MESHPRESS_SQUISH_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${MESHPRESS_SQUISH_INCLUDE_DIR}")
+endif()
 
-# The tool (CLI11; stb writes the diff image), also used by the tests.
+# The tool (CLI11; stb, found above, writes the diff image), also used by the tests.
 if(MESHPRESS_TOOLS)
   find_package(CLI11 REQUIRED)
-endif()
-if(MESHPRESS_TOOLS OR MESHPRESS_TESTS)
-  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 endif()
 
 if(MESHPRESS_TESTS)

@@ -44,9 +44,19 @@ add_library(meshpress_formats_web STATIC
   draco/draco_mesh.cc
   drc/drc.cc
   gltf/glb.cc
-  gltf/glb_check.cc)
+  gltf/glb_check.cc
+  image/dds.cc
+  image/image.cc
+  image/png_encode.cc
+  image/stb_decode.cc
+  image/web_formats.cc)
 add_library(meshpress::formats_web ALIAS meshpress_formats_web)
+# The textures (formats/image), only a .glb needs them, so they are the module's too:
+# libsquish for the DDS blocks, libpng to encode PNG, zlib for the CRCs of the PNG files
+# passed through; stb_image is compiled into image/stb_decode.cc from its header
+# (<stb/stb_image.h>, cmake/dependencies.cmake), so no library of its own.
 target_link_libraries(meshpress_formats_web PUBLIC meshpress::formats draco::draco
+  Squish::Squish PNG::PNG ZLIB::ZLIB
   PRIVATE meshpress::warnings meshpress::sanitize Eigen3::Eigen nlohmann_json::nlohmann_json)
 set_target_properties(meshpress_formats_web PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -15,6 +15,7 @@
 #include "src/base/status.h"
 #include "src/model/asset.h"
 #include "src/model/skeleton.h"
+#include "src/model/web_material.h"
 
 namespace meshpress::formats {
 
@@ -35,6 +36,9 @@ struct WriteOptions {
   // error quantization may introduce, in model units (<= 0: 1e-4 of the box diagonal).
   bool draco = true;
   double max_error = 0;
+  // .glb: the materials and images to embed (publish resolves them); nullptr: materials by
+  // name, with the colours the Asset's own EmbeddedMaterial list carries.
+  const model::WebMaterials* materials = nullptr;
 };
 
 // A plug-in reads and writes meshes (model::Asset) or skeletons (model::Skeleton): the

@@ -15,6 +15,7 @@ draco_io::WebWriteOptions WebOptions(const WriteOptions& options) {
   draco_io::WebWriteOptions o;
   o.compress = options.draco;
   o.max_error = options.max_error;
+  o.materials = options.materials;
   return o;
 }
 
@@ -33,7 +34,12 @@ Status WriteGlb(const model::Asset& asset, const WriteOptions& options, Diagnost
   return WriteResult(gltf::Write(asset, WebOptions(options), diag), out);
 }
 
-constexpr Plugin kPlugin = {&ReadDrc, &WriteDrc, &ReadGlb, &WriteGlb};
+Result<image::WebImage> ToWebImage(std::span<const std::uint8_t> bytes, std::string_view file_name,
+                                   Diagnostics& diag) {
+  return image::ToWebImage(bytes, file_name, diag);
+}
+
+constexpr Plugin kPlugin = {&ReadDrc, &WriteDrc, &ReadGlb, &WriteGlb, &ToWebImage};
 
 }  // namespace
 }  // namespace meshpress::formats::web

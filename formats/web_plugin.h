@@ -18,6 +18,7 @@
 #include <string>
 
 #include "formats/format.h"
+#include "formats/image/image.h"
 
 // Set by the build for the loader and the module (cmake: meshpress_build_key).
 #ifndef MESHPRESS_BUILD_KEY
@@ -34,6 +35,10 @@ struct Plugin {
   Result<model::Asset> (*read_glb)(std::span<const std::uint8_t> bytes, Diagnostics& diag);
   Status (*write_glb)(const model::Asset& asset, const WriteOptions& options, Diagnostics& diag,
                       ByteOutput& out);
+  // formats/image's ToWebImage: the textures of a .glb are the module's too (libsquish,
+  // libpng and zlib stay out of other jobs' start-up as libdraco does).
+  Result<image::WebImage> (*to_web_image)(std::span<const std::uint8_t> bytes,
+                                          std::string_view file_name, Diagnostics& diag);
 };
 
 // The module's one exported symbol, extern "C":
@@ -46,12 +51,17 @@ using EntryPoint = const Plugin* (*)(const char* key);
 // The version of this interface (bump it when Plugin changes), the build's key (version,
 // build type, sanitizers: MESHPRESS_BUILD_KEY) and the sizes of the types that cross.
 inline std::string AbiKey() {
-  return std::string("web-plugin-1 ") + MESHPRESS_BUILD_KEY + " " + std::to_string(sizeof(Plugin)) +
+  return std::string("web-plugin-2 ") + MESHPRESS_BUILD_KEY + " " + std::to_string(sizeof(Plugin)) +
          " " + std::to_string(sizeof(model::Asset)) + " " + std::to_string(sizeof(model::SubMesh)) +
          " " + std::to_string(sizeof(model::VertexData)) + " " +
          std::to_string(sizeof(WriteOptions)) + " " + std::to_string(sizeof(Diagnostics)) + " " +
-         std::to_string(sizeof(Status));
+         std::to_string(sizeof(Status)) + " " + std::to_string(sizeof(model::WebMaterial)) + " " +
+         std::to_string(sizeof(model::WebImage)) + " " + std::to_string(sizeof(image::WebImage));
 }
+
+// A texture as a .glb embeds it (formats/image/image.h, ToWebImage), through the module.
+Result<image::WebImage> ToWebImage(std::span<const std::uint8_t> bytes, std::string_view file_name,
+                                   Diagnostics& diag);
 
 // The module, loaded once (thread-safe) from $MESHPRESS_WEB_PLUGIN (a file) when that is
 // set, else from the first of: <program's folder>/../<libdir>/meshpress/meshpress_web.so (the

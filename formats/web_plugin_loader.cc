@@ -60,6 +60,12 @@ Result<const Plugin*> LoadOnce() {
 
 }  // namespace
 
+Result<image::WebImage> ToWebImage(std::span<const std::uint8_t> bytes, std::string_view file_name,
+                                   Diagnostics& diag) {
+  ASSIGN_OR_RETURN(const Plugin* web, Load());
+  return web->to_web_image(bytes, file_name, diag);
+}
+
 Result<const Plugin*> Load() {
   static std::once_flag once;
   static Result<const Plugin*> loaded = Status(ErrorCode::kUnsupported, "not loaded");

@@ -121,8 +121,10 @@ if(OGRE_FOUND)
 endif()
 # Material scripts: against Ogre's own compiler (the oracle above) and the spec's rules.
 meshpress_test(material_tests COST 10 material_oracle_test.cc ogre_material_test.cc
-  material_cli_test.cc material_resolution_test.cc)
-target_link_libraries(material_tests PRIVATE nlohmann_json::nlohmann_json)
+  material_cli_test.cc material_resolution_test.cc material_publish_test.cc)
+target_link_libraries(material_tests PRIVATE nlohmann_json::nlohmann_json
+  meshpress::formats_web)  # formats/image, to compare the published textures
+target_compile_definitions(material_tests PRIVATE MESHPRESS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(material_tests meshpress)
 target_compile_definitions(material_tests PRIVATE
   MESHPRESS_OGRE_MATERIAL_ORACLE="${MESHPRESS_OGRE_MATERIAL_ORACLE}")
@@ -179,3 +181,10 @@ if(MESHPRESS_INSTALL AND NOT MESHPRESS_SANITIZE AND NOT MESHPRESS_FUZZ)
 endif()
 
 add_subdirectory(browser)
+
+# formats/image (the glTF publisher's textures): fixtures encoded with libsquish and Debian's
+# stb_image_write, Debian's stb_image (libstb.so, not our copy) and libsquish as the oracles of
+# the corpus images, zlib for the CRCs of hand-made PNG chunks.
+meshpress_test(image_tests image_test.cc)
+target_link_libraries(image_tests PRIVATE meshpress::formats_web Squish::Squish PkgConfig::STB
+  ZLIB::ZLIB)

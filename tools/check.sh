@@ -117,6 +117,14 @@ run_fuzzer fuzz_ogre_material "$material_seeds" & second=$!
 wait "$first" || failed=1
 wait "$second" || failed=1
 rm -rf "$skeleton_seeds" "$material_seeds"
+# fuzz_image: every Ogre media image (materials/textures and the packs) as seeds. It has no
+# partner yet, so it runs in fork mode with two workers, one per core; the next target pairs
+# with it instead (then without -fork).
+image_seeds=$(mktemp -d)
+find ../shared/corpus/ogre-media -type f \( -iname '*.png' -o -iname '*.jpg' -o -iname '*.jpeg' \
+  -o -iname '*.tga' -o -iname '*.dds' -o -iname '*.bmp' \) -exec cp {} "$image_seeds/" \;
+run_fuzzer fuzz_image "$image_seeds" -fork=2 || failed=1
+rm -rf "$image_seeds"
 ((failed == 0)) || { echo "a fuzzer failed (see above)"; exit 1; }
 
 step "all checks passed"

@@ -18,6 +18,9 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev
   # web delivery: Draco (its glTF headers need Eigen and tinygltf)
   libdraco-dev libeigen3-dev libtinygltf-dev nlohmann-json3-dev
+  # the glTF publisher's textures (formats/image; stb_image, above, decodes PNG, JPEG, TGA
+  # and BMP): DDS blocks, PNG encoding, the CRCs of the PNG files passed through
+  libsquish-dev libpng-dev zlib1g-dev
   # fuzzing (libFuzzer) and sanitizers with clang
   clang libclang-rt-14-dev
   # real clients the tests check our output against

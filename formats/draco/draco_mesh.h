@@ -14,6 +14,7 @@
 #include "src/base/diagnostics.h"
 #include "src/base/status.h"
 #include "src/model/asset.h"
+#include "src/model/web_material.h"
 
 namespace draco {
 class Mesh;
@@ -30,6 +31,8 @@ struct WebWriteOptions {
   double max_error = 0;
   // Draco compression level 0..10 (10: smallest files, slowest encoder).
   int compression_level = 10;
+  // .glb: formats::WriteOptions::materials.
+  const model::WebMaterials* materials = nullptr;
 };
 
 // One triangle submesh as a Draco mesh.

@@ -11,6 +11,9 @@
 #include <draco/material/material.h>
 #include <draco/mesh/mesh.h>
 #include <draco/scene/scene.h>
+#include <draco/texture/texture.h>
+#include <draco/texture/texture_map.h>
+#include <draco/texture/texture_transform.h>
 
 #include <algorithm>
 #include <charconv>
@@ -19,6 +22,7 @@
 #include <cstring>
 #include <functional>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -273,6 +277,7 @@ Status UseCompressed(Json& doc, std::vector<std::uint8_t>& bin,
                      const std::vector<Compressed>& parts) {
   std::vector<std::uint8_t> out;
   Json views = Json::array();
+  const Json old_views = doc.value("bufferViews", Json::array());
   std::size_t next = 0;
   for (auto& mesh : doc["meshes"])
     for (auto& prim : mesh["primitives"]) {
@@ -307,6 +312,24 @@ Status UseCompressed(Json& doc, std::vector<std::uint8_t>& bin,
       prim["extensions"]["KHR_draco_mesh_compression"] = {{"bufferView", views.size() - 1},
                                                           {"attributes", ext_attributes}};
     }
+  // The images keep their bytes: copied after the bitstreams, their views renumbered.
+  if (doc.contains("images"))
+    for (auto& image : doc["images"]) {
+      if (!image.contains("bufferView")) continue;
+      const std::size_t view = image["bufferView"].get<std::size_t>();
+      if (view >= old_views.size())
+        return Status(ErrorCode::kUnsupported,
+                      "a glTF image names a buffer view that is not there");
+      const std::size_t offset = old_views[view].value("byteOffset", std::size_t{0});
+      const std::size_t length = old_views[view]["byteLength"].get<std::size_t>();
+      if (offset > bin.size() || length > bin.size() - offset)
+        return Status(ErrorCode::kUnsupported, "a glTF image's bytes are past the buffer");
+      views.push_back({{"buffer", 0}, {"byteOffset", out.size()}, {"byteLength", length}});
+      out.insert(out.end(), bin.begin() + static_cast<std::ptrdiff_t>(offset),
+                 bin.begin() + static_cast<std::ptrdiff_t>(offset + length));
+      out.resize((out.size() + 3) / 4 * 4, 0);
+      image["bufferView"] = views.size() - 1;
+    }
   doc["bufferViews"] = views;
   doc["buffers"] = Json::array({{{"byteLength", out.size()}}});
   for (const char* key : {"extensionsUsed", "extensionsRequired"}) {
@@ -317,6 +340,120 @@ Status UseCompressed(Json& doc, std::vector<std::uint8_t>& bin,
   }
   bin = std::move(out);
   return Status();
+}
+
+// Draco's encoder pads each image's buffer view to 4 bytes, so a view ends with up to 3
+// bytes that are not the image's: each view is cut back to the image it holds, whose bytes
+// are kept exactly (PNG and JPEG are embedded as they are).
+void ExactImageViews(Json& doc, const std::vector<std::uint8_t>& bin,
+                     const model::WebMaterials& all) {
+  if (!doc.contains("images") || !doc.contains("bufferViews")) return;
+  for (const Json& image : doc["images"]) {
+    if (!image.contains("bufferView")) continue;
+    Json& view = doc["bufferViews"][image["bufferView"].get<std::size_t>()];
+    const std::size_t at = view.value("byteOffset", std::size_t{0});
+    const std::size_t length = view["byteLength"].get<std::size_t>();
+    if (at > bin.size() || length > bin.size() - at) continue;
+    for (const model::WebImage& w : all.images)
+      if (w.bytes.size() <= length && length - w.bytes.size() < 4 &&
+          std::equal(w.bytes.begin(), w.bytes.end(),
+                     bin.begin() + static_cast<std::ptrdiff_t>(at))) {
+        view["byteLength"] = w.bytes.size();
+        break;
+      }
+  }
+}
+
+draco::TextureMap::AxisWrappingMode WrapOf(int gl) {
+  if (gl == 33071) return draco::TextureMap::CLAMP_TO_EDGE;
+  if (gl == 33648) return draco::TextureMap::MIRRORED_REPEAT;
+  return draco::TextureMap::REPEAT;
+}
+
+draco::TextureMap::FilterType FilterOf(int gl) {
+  switch (gl) {
+    case 9728:
+      return draco::TextureMap::NEAREST;
+    case 9729:
+      return draco::TextureMap::LINEAR;
+    case 9984:
+      return draco::TextureMap::NEAREST_MIPMAP_NEAREST;
+    case 9985:
+      return draco::TextureMap::LINEAR_MIPMAP_NEAREST;
+    case 9986:
+      return draco::TextureMap::NEAREST_MIPMAP_LINEAR;
+    case 9987:
+      return draco::TextureMap::LINEAR_MIPMAP_LINEAR;
+    default:
+      return draco::TextureMap::UNSPECIFIED;
+  }
+}
+
+// A texture slot of `web`: its image (one draco::Texture per image, in the material
+// library's texture library, so that Draco's encoder writes each image once), sampler,
+// texture coordinate set and KHR_texture_transform.
+Status SetSlot(const model::WebTextureRef& ref, draco::TextureMap::Type type,
+               const model::WebMaterials& all, draco::Scene& scene,
+               std::vector<draco::Texture*>& textures, draco::Material& m) {
+  if (ref.image >= all.images.size()) return Status::Ok();  // no file: the slot stays empty
+  if (textures.size() < all.images.size()) textures.resize(all.images.size(), nullptr);
+  if (textures[ref.image] == nullptr) {
+    const model::WebImage& image = all.images[ref.image];
+    auto texture = std::make_unique<draco::Texture>();
+    draco::SourceImage& source = texture->source_image();
+    source.set_filename(image.name);
+    source.set_mime_type(image.mime_type);
+    source.MutableEncodedData() = image.bytes;
+    textures[ref.image] = texture.get();
+    scene.GetMaterialLibrary().MutableTextureLibrary().PushTexture(std::move(texture));
+  }
+  draco::TextureTransform transform;
+  if (ref.transform) {
+    transform.set_offset(ref.transform->offset);
+    transform.set_rotation(ref.transform->rotation);
+    transform.set_scale(ref.transform->scale);
+  }
+  const draco::TextureMap::WrappingMode wrap(WrapOf(ref.sampler.wrap_s),
+                                             WrapOf(ref.sampler.wrap_t));
+  const draco::Status st =
+      m.SetTextureMap(textures[ref.image], type, wrap, FilterOf(ref.sampler.min_filter),
+                      FilterOf(ref.sampler.mag_filter), transform, static_cast<int>(ref.tex_coord));
+  if (!st.ok())
+    return Status(ErrorCode::kProcessing, "Draco refuses a texture of material '" + m.GetName() +
+                                              "': " + st.error_msg_string());
+  return Status::Ok();
+}
+
+// The factors, flags and textures of a publish material (model::WebMaterial).
+Status SetWebMaterial(const model::WebMaterial& w, const model::WebMaterials& all,
+                      draco::Scene& scene, std::vector<draco::Texture*>& textures,
+                      draco::Material& m) {
+  m.SetColorFactor(
+      draco::Vector4f(static_cast<float>(w.base_colour[0]), static_cast<float>(w.base_colour[1]),
+                      static_cast<float>(w.base_colour[2]), static_cast<float>(w.base_colour[3])));
+  m.SetMetallicFactor(static_cast<float>(w.metallic));
+  m.SetRoughnessFactor(static_cast<float>(w.roughness));
+  m.SetEmissiveFactor(draco::Vector3f(static_cast<float>(w.emissive[0]),
+                                      static_cast<float>(w.emissive[1]),
+                                      static_cast<float>(w.emissive[2])));
+  m.SetDoubleSided(w.double_sided);
+  m.SetUnlit(w.unlit);
+  if (w.alpha_mode == model::AlphaMode::kMask) {
+    m.SetTransparencyMode(draco::Material::TransparencyMode::TRANSPARENCY_MASK);
+    m.SetAlphaCutoff(static_cast<float>(w.alpha_cutoff));
+  } else if (w.alpha_mode == model::AlphaMode::kBlend) {
+    m.SetTransparencyMode(draco::Material::TransparencyMode::TRANSPARENCY_BLEND);
+  }
+  using T = draco::TextureMap;
+  const std::pair<const std::optional<model::WebTextureRef>*, T::Type> slots[] = {
+      {&w.base_colour_texture, T::COLOR},
+      {&w.emissive_texture, T::EMISSIVE},
+      {&w.normal_texture, T::NORMAL_TANGENT_SPACE},
+      {&w.metal_roughness_texture, T::METALLIC_ROUGHNESS},
+      {&w.occlusion_texture, T::AMBIENT_OCCLUSION}};
+  for (const auto& [slot, type] : slots)
+    if (*slot) RETURN_IF_ERROR(SetSlot(**slot, type, all, scene, textures, m));
+  return Status::Ok();
 }
 
 }  // namespace
@@ -355,6 +492,7 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
   for (const model::EmbeddedMaterial& m : asset.materials) defined.emplace(m.name, &m);
 
   draco::Scene scene;
+  std::vector<draco::Texture*> textures;  // one per WebMaterials image, made when first used
   std::map<std::string, int> material_index;
   ExactUvs exact_uvs;
   for (draco_io::SubmeshMesh& part : parts) {
@@ -377,8 +515,12 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
       m->SetName(part.material);
       m->SetMetallicFactor(0.0f);  // Ogre's fixed-function materials are not metals
       m->SetRoughnessFactor(1.0f);
+      const model::WebMaterial* web =
+          options.materials != nullptr ? options.materials->Find(part.material) : nullptr;
       auto d = defined.find(part.material);
-      if (d != defined.end() && d->second->diffuse) {
+      if (web != nullptr) {
+        RETURN_IF_ERROR(SetWebMaterial(*web, *options.materials, scene, textures, *m));
+      } else if (d != defined.end() && d->second->diffuse) {
         const auto& c = *d->second->diffuse;
         m->SetColorFactor(draco::Vector4f(c[0], c[1], c[2], 1.0f));
       }
@@ -415,15 +557,71 @@ Result<std::vector<std::uint8_t>> Write(const model::Asset& asset,
     FixTexcoords(doc, bin, exact_uvs);
     SetTargets(doc);
   }
+  if (options.materials != nullptr) ExactImageViews(doc, bin, *options.materials);
   Trim(doc);
   return JoinGlb(doc.dump(), bin);
 }
 
+namespace {
+
+std::uint32_t LoadU32(std::span<const std::uint8_t> b, std::size_t at) {
+  return static_cast<std::uint32_t>(b[at]) | static_cast<std::uint32_t>(b[at + 1]) << 8 |
+         static_cast<std::uint32_t>(b[at + 2]) << 16 | static_cast<std::uint32_t>(b[at + 3]) << 24;
+}
+void StoreU32(std::vector<std::uint8_t>& b, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) b.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+}
+
+// Every "...Texture" member (a texture reference), recursively.
+void DropTextureRefs(Json& j) {
+  if (!j.is_object()) return;
+  for (auto it = j.begin(); it != j.end();) {
+    if (it.key().ends_with("Texture")) {
+      it = j.erase(it);
+    } else {
+      DropTextureRefs(it.value());
+      ++it;
+    }
+  }
+}
+
+// The .glb without its images, textures and samplers, for Draco's glTF decoder. Debian's
+// libdraco 1.5.5 was built against another tinygltf than the libtinygltf-dev headers its
+// own headers make us compile with: the decoder's tinygltf::Model then holds samplers of
+// another layout, whose destruction (inline, in our code) frees garbage. The reader needs
+// the geometry and the material names only. `glb` has passed CheckGlb.
+std::vector<std::uint8_t> WithoutTextures(std::span<const std::uint8_t> glb) {
+  const std::size_t json_len = LoadU32(glb, 12);
+  Json doc =
+      Json::parse(glb.begin() + 20, glb.begin() + 20 + static_cast<std::ptrdiff_t>(json_len));
+  if (!doc.contains("images") && !doc.contains("textures") && !doc.contains("samplers"))
+    return {glb.begin(), glb.end()};
+  doc.erase("images");
+  doc.erase("textures");
+  doc.erase("samplers");
+  if (doc.contains("materials"))
+    for (Json& m : doc["materials"]) DropTextureRefs(m);
+  std::string text = doc.dump();
+  text.resize((text.size() + 3) / 4 * 4, ' ');
+  std::vector<std::uint8_t> out;
+  out.insert(out.end(), glb.begin(), glb.begin() + 8);
+  const std::size_t rest = glb.size() - (20 + json_len);  // the BIN chunk, as it was
+  StoreU32(out, static_cast<std::uint32_t>(12 + 8 + text.size() + rest));
+  StoreU32(out, static_cast<std::uint32_t>(text.size()));
+  StoreU32(out, 0x4E4F534Au);  // "JSON"
+  out.insert(out.end(), text.begin(), text.end());
+  out.insert(out.end(), glb.begin() + 20 + static_cast<std::ptrdiff_t>(json_len), glb.end());
+  return out;
+}
+
+}  // namespace
+
 Result<model::Asset> Read(std::span<const std::uint8_t> bytes, Diagnostics& diag) {
   (void)diag;
   RETURN_IF_ERROR(CheckGlb(bytes));
+  const std::vector<std::uint8_t> geometry = WithoutTextures(bytes);
   draco::DecoderBuffer buffer;
-  buffer.Init(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  buffer.Init(reinterpret_cast<const char*>(geometry.data()), geometry.size());
   draco::GltfDecoder decoder;
   auto decoded = decoder.DecodeFromBufferToScene(&buffer);
   if (!decoded.ok())

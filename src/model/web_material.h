@@ -5,8 +5,10 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "src/base/diagnostics.h"
 #include "src/model/material.h"
@@ -31,6 +33,8 @@ struct WebTextureTransform {
 
 struct WebTextureRef {
   std::string texture;  // the name in the script (resolved to a file by the caller)
+  // Its image in WebMaterials::images; npos: none (not found), the slot is not written.
+  std::size_t image = static_cast<std::size_t>(-1);
   unsigned tex_coord = 0;
   WebSampler sampler;
   std::optional<WebTextureTransform> transform;  // none: identity
@@ -56,6 +60,25 @@ struct WebMaterial {
   std::optional<std::array<double, 3>> specular_colour;
   std::optional<WebTextureRef> base_colour_texture, emissive_texture, normal_texture,
       metal_roughness_texture, occlusion_texture;
+};
+
+// An image as a glTF file embeds it (PNG or JPEG bytes).
+struct WebImage {
+  std::string name;  // its file name, for the glTF image's name
+  std::vector<std::uint8_t> bytes;
+  std::string mime_type;  // image/png, image/jpeg
+};
+
+// What publish gives the glTF writer: a material per name the mesh uses, and the images
+// their texture slots index (each image once, however many slots use it).
+struct WebMaterials {
+  std::vector<WebMaterial> materials;
+  std::vector<WebImage> images;
+  const WebMaterial* Find(const std::string& name) const {
+    for (const WebMaterial& m : materials)
+      if (m.name == name) return &m;
+    return nullptr;
+  }
 };
 
 // The glTF material of `material` (its ChosenTechnique's first pass). Every attribute glTF

@@ -10,6 +10,7 @@ namespace meshpress::cli {
 void AddPublishCommand(CLI::App& app, int& exit_code) {
   struct Args {
     std::string in, out, report;
+    std::vector<std::string> materials, textures;
     double max_error = 0;
     bool no_optimize = false, no_draco = false, strict = false;
     InputOptions input;
@@ -31,10 +32,16 @@ void AddPublishCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--report", args->report, "Write the JSON report to this file");
   cmd->add_flag("--strict", args->strict,
                 "Refuse (exit 5, nothing written) when the output cannot carry part of the input");
+  cmd->add_option("--materials", args->materials,
+                  ".glb: a folder of .material scripts, after the mesh's own (repeatable)");
+  cmd->add_option("--textures", args->textures,
+                  ".glb: a folder of textures, after the script's and the mesh's (repeatable)");
   AddInputOptions(cmd, args->input);
   cmd->callback([args, &exit_code] {
     pipeline::PublishRequest request;
     request.input = Input(args->in, args->input);
+    request.input.material_folders.assign(args->materials.begin(), args->materials.end());
+    request.input.texture_folders.assign(args->textures.begin(), args->textures.end());
     request.output = args->out;
     request.options.optimize = !args->no_optimize;
     request.options.draco = !args->no_draco;

@@ -6,6 +6,9 @@
 #include <set>
 #include <system_error>
 
+#include "formats/web_plugin.h"
+#include "src/base/file_io.h"
+#include "src/model/web_material.h"
 #include "tools/pipeline/resolve.h"
 
 namespace meshpress::pipeline {
@@ -191,6 +194,61 @@ Status AddMaterials(const LoadRequest& request, model::Bundle& bundle, Diagnosti
     for (const Warning& w : script_diags[s].warnings())
       if (w.loss) diag.Warn(w.part, w.message);
   return Status::Ok();
+}
+
+model::WebMaterials WebMaterialsOf(const model::Bundle& bundle, Diagnostics& diag) {
+  model::WebMaterials out;
+  std::map<fs::path, std::optional<std::size_t>> images;  // file -> its image, once each
+  auto image_of = [&](const fs::path& file) -> std::optional<std::size_t> {
+    auto [it, fresh] = images.emplace(file, std::nullopt);
+    if (!fresh) return it->second;
+    Result<std::vector<std::uint8_t>> bytes = ReadFile(file.string());
+    if (!bytes.ok()) {
+      diag.Warn("textures", bytes.status().ToString() + ": the texture is left out");
+      return std::nullopt;
+    }
+    Result<formats::image::WebImage> web =
+        formats::web::ToWebImage(*bytes, file.filename().string(), diag);
+    if (!web.ok()) {
+      diag.Warn("textures",
+                file.string() + ": " + web.status().ToString() + ": the texture is left out");
+      return std::nullopt;
+    }
+    model::WebImage& image = out.images.emplace_back();
+    image.name = file.filename().string();
+    image.bytes = std::move(web->bytes);
+    image.mime_type = std::move(web->mime_type);
+    it->second = out.images.size() - 1;
+    return it->second;
+  };
+  for (const model::Reference& r : bundle.references) {
+    if (r.kind != model::ReferenceKind::kMaterialScript) continue;
+    model::WebMaterial w;
+    if (r.loaded && *r.loaded < bundle.material_scripts.size()) {
+      const model::BundleMaterialScript& script = bundle.material_scripts[*r.loaded];
+      const model::Material* m = nullptr;
+      for (const model::Material& candidate : script.materials)
+        if (candidate.at.line == r.line && (candidate.name == r.name || r.resolution.letter_case))
+          m = &candidate;
+      w = m != nullptr ? model::ToWebMaterial(*m, diag) : model::DefaultWebMaterial(r.name);
+      w.name = r.name;  // as the mesh names it
+    } else {
+      w = model::DefaultWebMaterial(r.name);
+    }
+    for (std::optional<model::WebTextureRef>* slot :
+         {&w.base_colour_texture, &w.emissive_texture, &w.normal_texture,
+          &w.metal_roughness_texture, &w.occlusion_texture}) {
+      if (!*slot) continue;
+      for (const model::Reference& t : bundle.references)
+        if (t.kind == model::ReferenceKind::kTexture && t.material == r.name &&
+            t.name == (*slot)->texture && t.path) {
+          if (std::optional<std::size_t> image = image_of(*t.path)) (*slot)->image = *image;
+          break;
+        }
+    }
+    out.materials.push_back(std::move(w));
+  }
+  return out;
 }
 
 }  // namespace meshpress::pipeline

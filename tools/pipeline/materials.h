@@ -24,4 +24,11 @@ namespace meshpress::pipeline {
 //   warning. The warnings of the scripts that define the mesh's materials are passed on.
 Status AddMaterials(const LoadRequest& request, model::Bundle& bundle, Diagnostics& diag);
 
+// The glTF materials and images of a bundle read with AddMaterials: each material mesh 0
+// names, mapped by model::ToWebMaterial (the default material where none is defined), its
+// texture slots pointing at images read from the files they resolved to and made web
+// images (formats::image::ToWebImage: PNG and JPEG as they are, the others as PNG), each
+// file once. A slot whose file is missing or does not decode is left empty, with a warning.
+model::WebMaterials WebMaterialsOf(const model::Bundle& bundle, Diagnostics& diag);
+
 }  // namespace meshpress::pipeline

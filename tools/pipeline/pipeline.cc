@@ -6,10 +6,12 @@
 
 #include <vector>
 
+#include "formats/registry.h"
 #include "src/base/file_io.h"
 #include "src/diff/render.h"
 #include "src/diff/surface.h"
 #include "src/model/vertex_format.h"
+#include "tools/pipeline/materials.h"
 #include "tools/pipeline/report_json.h"
 
 namespace meshpress::pipeline {
@@ -216,10 +218,24 @@ DiffResult Diff(const DiffRequest& request) {
 PublishResult Publish(const PublishRequest& request) {
   PublishResult r;
   Diagnostics& diag = r.outcome.diagnostics;
-  Result<model::Bundle> bundle = Load(request.input, diag);
+  // The materials (and their textures) only a .glb can carry; resolved only when the output
+  // and its options are valid, so that a refusal comes before any work.
+  const formats::Format* format = formats::FindFormatByPath(request.output);
+  formats::WriteOptions check;
+  check.draco = request.options.draco;
+  const bool glb = format != nullptr && format->id == "glb" && format->check_write(check).ok();
+  LoadRequest input = request.input;
+  input.read_materials = glb;
+  Result<model::Bundle> bundle = Load(input, diag);
   if (!r.outcome.Check(bundle.status(), Step::kLoad)) return r;
+  PublishOptions options = request.options;
+  model::WebMaterials materials;
+  if (glb) {
+    materials = WebMaterialsOf(*bundle, diag);
+    options.materials = &materials;
+  }
   Result<std::vector<std::uint8_t>> bytes =
-      Publish(bundle->meshes[0].asset, request.output, request.options, diag, r.report);
+      Publish(bundle->meshes[0].asset, request.output, options, diag, r.report);
   if (!r.outcome.Check(bytes.status(), Step::kProcess)) return r;
   if (!r.outcome.Check(WriteOutput(request.output, *bytes, request.strict, diag), Step::kSave))
     return r;

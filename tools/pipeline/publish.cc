@@ -22,6 +22,7 @@ Result<std::vector<std::uint8_t>> Publish(const model::Asset& input, const std::
     return Status(ErrorCode::kUnsupported, "publish writes .glb or .drc, not '" + output + "'");
   formats::WriteOptions wo;
   wo.draco = options.draco;
+  if (format->id == "glb") wo.materials = options.materials;
   RETURN_IF_ERROR(format->check_write(wo));
   report.format = std::string(format->id);
   report.draco = options.draco;

@@ -12,6 +12,7 @@
 #include "src/base/status.h"
 #include "src/merge/merge.h"
 #include "src/model/asset.h"
+#include "src/model/web_material.h"
 
 namespace meshpress::pipeline {
 
@@ -19,6 +20,8 @@ struct PublishOptions {
   bool optimize = true;
   bool draco = true;     // false: plain .glb
   double max_error = 0;  // model units; <= 0: 1e-4 of the bounding-box diagonal
+  // .glb: the materials and images to embed (WebMaterialsOf); nullptr: materials by name.
+  const model::WebMaterials* materials = nullptr;
 };
 
 // One primitive / submesh as a client decodes it.
