@@ -2403,3 +2403,30 @@ TEST(MaterialScriptProbe, XmlBinaryAndOtherTextAreNotScripts) {
 
 }  // namespace
 }  // namespace meshpress
+
+namespace meshpress {
+namespace {
+
+// Found by fuzz_ogre_material: a one-frame anim_texture (`NAME 1 DURATION`) must be written
+// in the short form, the only one that reads back as one frame.
+TEST(MaterialScriptWrite, OneFrameAnimTextureRoundTrips) {
+  const std::string script =
+      "material M { technique { pass { texture_unit { anim_texture dance.png 1 2 } } } }\n";
+  Diagnostics diag;
+  Result<std::vector<model::Material>> a = formats::ogre_material::ReadScript(
+      std::vector<std::uint8_t>(script.begin(), script.end()), "a.material", diag);
+  ASSERT_TRUE(a.ok()) << a.status().ToString();
+  const model::TextureUnit& u = (*a)[0].techniques[0].passes[0].units[0];
+  ASSERT_EQ(u.frames, std::vector<std::string>{"dance_0.png"});
+  Result<std::string> text = formats::ogre_material::WriteScript(*a);
+  ASSERT_TRUE(text.ok());
+  Result<std::vector<model::Material>> b = formats::ogre_material::ReadScript(
+      std::vector<std::uint8_t>(text->begin(), text->end()), "b.material", diag);
+  ASSERT_TRUE(b.ok()) << b.status().ToString();
+  const model::TextureUnit& v = (*b)[0].techniques[0].passes[0].units[0];
+  EXPECT_EQ(v.frames, u.frames) << *text;
+  EXPECT_EQ(v.frame_duration, u.frame_duration) << *text;
+}
+
+}  // namespace
+}  // namespace meshpress

@@ -170,7 +170,19 @@ class Writer {
     const model::TextureUnit d;
     RETURN_IF_ERROR(Open("texture_unit", u.name, false));
     if (!u.alias.empty()) RETURN_IF_ERROR(Line("texture_alias", {u.alias}));
-    if (!u.frames.empty()) {
+    if (u.frames.size() == 1) {
+      // One frame can only come from the short form (`NAME 1 DURATION`, the frame being
+      // NAME with "_0" before its extension): the long form needs two frames.
+      std::string base = u.frames[0];
+      const std::size_t dot = base.rfind('.');
+      const std::size_t at = (dot == std::string::npos ? base.size() : dot);
+      if (at >= 2 && base.compare(at - 2, 2, "_0") == 0) {
+        base.erase(at - 2, 2);
+        RETURN_IF_ERROR(Line("anim_texture", {base, "1", Number(u.frame_duration)}));
+      } else {
+        RETURN_IF_ERROR(Line("texture", {u.frames[0]}));  // not from a script: a plain texture
+      }
+    } else if (!u.frames.empty()) {
       std::vector<std::string> v = u.frames;
       v.push_back(Number(u.frame_duration));
       RETURN_IF_ERROR(Line("anim_texture", v));
